@@ -1,7 +1,9 @@
-// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness]: one evaluation (static preload +
-// prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh level (default: coarse default),
-// printed next to the time of one CHOLMOD factorisation of the same prestressed stiffness K + K_G, and the
-// peak RSS. Figures only: never pass/fail on time.
+// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only]: one evaluation
+// (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh level
+// (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same prestressed
+// stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and prints the
+// size of the factor it predicts (to see whether a level fits in memory before running it). Figures only:
+// never pass/fail on time.
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -30,7 +32,7 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
-void bench(const std::string& level, double angle, bool kg) {
+void bench(const std::string& level, double angle, bool kg, bool analyse_only) {
   using clock = std::chrono::steady_clock;
   seatpan::spine::SpineModelSpec spec;
   spec.mesh = level;
@@ -38,6 +40,20 @@ void bench(const std::string& level, double angle, bool kg) {
   auto t0 = clock::now();
   const auto model = seatpan::spine::build_spine_model(spec);
   const double t_build = seconds_since(t0);
+
+  if (analyse_only) {
+    const seatpan::fe::System system(model.model);
+    const auto K = seatpan::fe::effective_stiffness(system, nullptr);
+    seatpan::fe::CholeskySolver chol;
+    t0 = clock::now();
+    chol.analyze(K);
+    fmt::print(
+        "{:8s} dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  CHOLMOD analyse {:6.3f} s  factor {:.3e} "
+        "entries = {:.2f} GiB  peak RSS {:8.1f} MiB\n",
+        level, K.rows(), static_cast<long long>(K.nonZeros()), t_build, seconds_since(t0),
+        chol.factor_nonzeros(), chol.factor_nonzeros() * 8.0 / (1024.0 * 1024.0 * 1024.0), peak_rss_mib());
+    return;
+  }
 
   t0 = clock::now();
   seatpan::spine::EvaluationOptions options;
@@ -62,9 +78,9 @@ void bench(const std::string& level, double angle, bool kg) {
   fmt::print(
       "{:8s} dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported {:7.3f})  "
       "CHOLMOD analyse {:6.3f} s + factorise {:6.3f} s  ratio eval/(analyse+factorise) {:6.2f}  "
-      "peak RSS {:8.1f} MiB\n",
+      "factor {:.3e} entries  peak RSS {:8.1f} MiB\n",
       level, r.dofs, static_cast<long long>(K.nonZeros()), t_build, t_eval, r.elapsed_s, t_analyze, t_factor,
-      t_eval / (t_analyze + t_factor), peak_rss_mib());
+      t_eval / (t_analyze + t_factor), chol.factor_nonzeros(), peak_rss_mib());
   fmt::print(
       "         f1..f4 {:.3f} {:.3f} {:.3f} {:.3f} Hz  STHT peak {:.4f} at {:.3f} Hz  max disc pressure "
       "{:.4f} "
@@ -80,10 +96,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> levels;
   double angle = 0.0;
   bool kg = true;
+  bool analyse_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-geometric-stiffness") {
       kg = false;
+    } else if (a == "--analyse-only") {
+      analyse_only = true;
     } else if (a == "--angle" && i + 1 < argc) {
       angle = std::atof(argv[++i]);
     } else {
@@ -95,7 +114,7 @@ int main(int argc, char** argv) {
   fmt::print("bench_evaluation: angle {} deg, K_G {}, OMP_NUM_THREADS={}\n", angle, kg ? "on" : "off",
              threads ? threads : "(unset)");
   try {
-    for (const auto& l : levels) bench(l, angle, kg);
+    for (const auto& l : levels) bench(l, angle, kg, analyse_only);
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_evaluation: {}\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
 #include "seatpan/fe/assembler.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 
 #include "seatpan/fe/elements/dashpot.hpp"
 #include "seatpan/fe/elements/hex8.hpp"
+#include "seatpan/fe/elements/kinematics.hpp"
 #include "seatpan/fe/elements/membrane4.hpp"
 #include "seatpan/fe/elements/point_mass.hpp"
 #include "seatpan/fe/elements/spring.hpp"
@@ -62,6 +64,14 @@ constexpr bool is_spring() {
 template <typename K>
 constexpr bool is_continuum() {  // carries a stress state, hence geometric stiffness
   return is_mass_element<K>() && !std::is_same_v<K, PointMass>;
+}
+
+// The tensile principal part of a stress: its spectral decomposition with the negative principal stresses
+// set to zero (Section::tension_field_prestress).
+Voigt tensile_part(const Voigt& s) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(kinematics::tensor(s));
+  const Eigen::Vector3d positive = es.eigenvalues().cwiseMax(0.0);
+  return kinematics::voigt(es.eigenvectors() * positive.asDiagonal() * es.eigenvectors().transpose());
 }
 
 std::string element_context(const ElementBlock& block, std::size_t b, std::size_t e,
@@ -311,6 +321,9 @@ void Assembler::fill(SparseMatrix& A, Operator op, MassKind kind, const BlockStr
                   const double mean = s.point[q].head<3>().sum() / 3.0;
                   s.point[q].head<3>().array() -= mean;
                 }
+              }
+              if (section.tension_field_prestress) {  // Section::tension_field_prestress
+                for (int q = 0; q < s.points; ++q) s.point[q] = tensile_part(s.point[q]);
               }
               const auto Ge = K::geometric_stiffness(X, section, s);
               require_finite(Ge, "geometric stiffness matrix");

@@ -92,6 +92,8 @@ void CholeskySolver::factorize(const Eigen::SparseMatrix<double>& A, const std::
   }
 }
 
+double CholeskySolver::factor_nonzeros() const { return impl_->analyzed ? impl_->solver.common().lnz : 0.0; }
+
 Eigen::VectorXd CholeskySolver::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x = impl_->solver.solve(b);
   if (!x.allFinite()) throw std::runtime_error("CHOLMOD solve produced non-finite values");

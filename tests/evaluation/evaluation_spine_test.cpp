@@ -107,19 +107,20 @@ namespace seatpan {
 namespace {
 
 // Regression of the coarse m50 spine at 0 deg, full pipeline with K_G, measured 2026-12-15 (after the
-// facet springs were made objective, docs/model.md 5) with bench/spine/validation_study. Tolerances from
-// the mesh-convergence study (docs/validation.md 6, with K_G): coarse -> default moved f1..f4 by
-// +4.5/+1.3/+1.0/-0.3 % and the STHT peak by +0.3 % (its frequency +0.1 %), so 5 % on the sway mode 1,
-// 1.5 % on modes 2 and 3 and 1 % on mode 4 and the STHT flag a model change beyond discretisation error;
-// the L4-L5 nucleus pressure moved 9.0 %, so it is held to 10 %.
+// facet springs were made objective, docs/model.md 5, and the fibre laminate's K_G became a tension field,
+// docs/model.md 8) with bench/spine/validation_study. Tolerances from the mesh-convergence study
+// (docs/validation.md 6, with K_G): coarse -> default moved f1..f4 by +3.1/+1.2/+1.3/-0.1 % and the STHT
+// peak by +0.6 % (its frequency +0.5 %), so 5 % on the sway mode 1, 1.5 % on modes 2 and 3 and 1 % on
+// mode 4 and the STHT flag a model change beyond discretisation error; the L4-L5 nucleus pressure moved
+// 9.0 %, so it is held to 10 %.
 TEST(evaluation, CoarseSpineRegression) {
   const auto& r = coarse_result();
-  const double f_ref[4] = {0.907, 2.418, 3.400, 6.381};
+  const double f_ref[4] = {1.003, 2.479, 3.468, 6.493};
   const double f_tol[4] = {0.05, 0.015, 0.015, 0.01};
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(r.modes[i].frequency_hz, f_ref[i], f_tol[i] * f_ref[i]) << "mode " << i + 1;
-  EXPECT_NEAR(r.stht_peak, 1.5915, 0.01 * 1.5915);
-  EXPECT_NEAR(r.stht_peak_frequency_hz, 15.269, 0.01 * 15.269);
+  EXPECT_NEAR(r.stht_peak, 1.5946, 0.01 * 1.5946);
+  EXPECT_NEAR(r.stht_peak_frequency_hz, 15.368, 0.01 * 15.368);
   double l45 = -1.0;
   for (const auto& d : r.discs)
     if (d.level == "L4-L5") l45 = d.static_mpa;

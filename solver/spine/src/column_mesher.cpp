@@ -54,6 +54,7 @@ ColumnMesher::ColumnMesher(const AnatomyData& data, const MeshLevelData& level, 
     // The 1.5 mm laminate is split over the fibre surfaces inside the annulus, two coincident plies each.
     const int surfaces = level.rings - level.nucleus_rings - 1;
     fe::Section ply;
+    ply.tension_field_prestress = true;  // see fe::Section::tension_field_prestress
     ply.thickness = f.total_thickness / (2.0 * surfaces);
     ply.fibre_angle_deg = f.fibre_angle_deg;
     b_fibre_pos_ = new_block("annulus fibres +", fe::ElementType::Membrane4, fibre, ply);

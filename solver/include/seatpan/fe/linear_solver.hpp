@@ -38,6 +38,9 @@ class CholeskySolver {
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
   Eigen::Index rows() const;
+  // Entries of the factor L as predicted by the symbolic analysis (CHOLMOD's lnz); 8 bytes each. Lets a
+  // caller (the benchmarks) tell how much memory a factorisation will need before it runs. 0 before analyze.
+  double factor_nonzeros() const;
 
  private:
   struct Impl;

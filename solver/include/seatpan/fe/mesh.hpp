@@ -27,15 +27,20 @@ enum class ElementType {
 
 constexpr int nodes_per_element(ElementType t) {
   switch (t) {
-    case ElementType::Hex8: return 8;
-    case ElementType::Tet4: return 4;
-    case ElementType::Membrane4: return 4;
+    case ElementType::Hex8:
+      return 8;
+    case ElementType::Tet4:
+      return 4;
+    case ElementType::Membrane4:
+      return 4;
     case ElementType::Truss2:
     case ElementType::Spring2:
-    case ElementType::Dashpot2: return 2;
+    case ElementType::Dashpot2:
+      return 2;
     case ElementType::SpringGround:
     case ElementType::DashpotGround:
-    case ElementType::PointMass: return 1;
+    case ElementType::PointMass:
+      return 1;
   }
   return 0;
 }
@@ -50,10 +55,10 @@ enum class HexFormulation {
 // Section data of an element block: everything an element kernel needs beyond node coordinates and the
 // material. Only the fields of the block's element type are read; the rest stay zero.
 struct Section {
-  double thickness = 0.0;  // Membrane4, mm
-  double area = 0.0;       // Truss2, mm^2
-  double stiffness = 0.0;  // Spring2 / SpringGround, N/mm
-  double damping = 0.0;    // Dashpot2 / DashpotGround, N s/mm
+  double thickness = 0.0;         // Membrane4, mm
+  double area = 0.0;              // Truss2, mm^2
+  double stiffness = 0.0;         // Spring2 / SpringGround, N/mm
+  double damping = 0.0;           // Dashpot2 / DashpotGround, N s/mm
   Vec3 direction = Vec3::Zero();  // springs/dashpots: unit line of action; zero = along node 1 -> node 2
   double mass = 0.0;              // PointMass, t
   Eigen::Matrix3d rotary_inertia = Eigen::Matrix3d::Zero();  // PointMass, t mm^2, about the node
@@ -72,6 +77,13 @@ struct Section {
   // part, a linear solid whose pressure exceeds its shear modulus shows spurious internal "buckling" modes
   // (the O(sigma) ambiguity of the stress rate in the linearised tangent decides the outcome there).
   bool fluid_prestress = false;
+  // Membranes: tension-field prestress. Only the tensile principal part of the initial stress enters the
+  // geometric stiffness; compressive principal stresses are dropped. A membrane has no bending stiffness,
+  // so with its compressive stress in K_G it wrinkles at the element scale: a mesh-dependent spurious
+  // "buckling" that appears once the mesh resolves short wavelengths (the spine's fibre laminate at the
+  // fine level). Tension-field theory (Wagner; membrane structures) is the usual remedy, and collagen
+  // fibres, crimped, carry no compression of their own.
+  bool tension_field_prestress = false;
 };
 
 // A set of elements of one type, material and section. Connectivity is flat: element e uses
