@@ -30,11 +30,15 @@ ddsperf_median_us() {
   echo "$out" | grep -oE ' 50%=? *[0-9.]+' | tail -1 | grep -oE '[0-9.]+$' || true
 }
 ov_ms="$(echo "$out" | awk '/OVERHEAD_MEDIAN_MS/ {print $2}')"
-for size in 12 2k; do
-  echo "== ddsperf ping/pong, size $size (same machine, same config)"
-  if [[ "$size" == 12 ]]; then rt_us="$(ddsperf_median_us)"; else rt_us="$(ddsperf_median_us size "$size")"; fi
+# "2k 40Hz" paces the pings like the sequential requests above (one per ~25 ms solve): between two
+# round trips every thread sleeps, and the first wake-up after a sleep costs far more than in
+# ddsperf's back-to-back default (docs/performance.md, "Service").
+for run in 12 2k "2k 40Hz"; do
+  read -r size rate <<<"$run"
+  echo "== ddsperf ping/pong, size $size${rate:+, paced at $rate} (same machine, same config)"
+  if [[ "$size" == 12 ]]; then rt_us="$(ddsperf_median_us)"; else rt_us="$(ddsperf_median_us $rate size "$size")"; fi
   if [[ -n "$rt_us" && -n "$ov_ms" ]]; then
-    awk -v o="$ov_ms" -v r="$rt_us" -v s="$size" 'BEGIN { printf "service overhead / ddsperf round trip (size %s) = %.1f (median %.3f ms vs %.3f ms)\n", s, (o*1000)/r, o, r/1000 }'
+    awk -v o="$ov_ms" -v r="$rt_us" -v s="$run" 'BEGIN { printf "service overhead / ddsperf round trip (size %s) = %.1f (median %.3f ms vs %.3f ms)\n", s, (o*1000)/r, o, r/1000 }'
   fi
 done
 exit "$rc"

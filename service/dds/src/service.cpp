@@ -244,17 +244,22 @@ void Service::handle(const seatpan_DesignRequest& r) {
 void Service::work() {
   while (auto job = queue_.pop()) {
     ++running_;
-    Answer a = execute(**job);
+    double seconds = 0;
+    Answer a = execute(**job, seconds);
+    const seatpan_Status status = a.status;
     finish((*job)->client_id, (*job)->request_id, (*job)->seq, (*job)->content_key, std::move(a), true);
     {
       std::lock_guard lock(mutex_);
       in_flight_.erase((*job)->request_id);
     }
+    // Logged once the result is out and stored: the log line is not on the path from solver to client.
+    log_event("info", "job.end",
+              {{"request_id", (*job)->request_id}, {"status", status_name(status)}, {"seconds", seconds}});
     --running_;
   }
 }
 
-Answer Service::execute(Job& job) {
+Answer Service::execute(Job& job, double& seconds) {
   const auto t0 = Clock::now();
   log_event("info", "job.start", {{"request_id", job.request_id}, {"model", job.spec.model}});
   Answer a;
@@ -286,9 +291,7 @@ Answer Service::execute(Job& job) {
     a.status = seatpan_SOLVER_FAILURE;
     a.message = fmt::format("solver failure: {}", e.what());
   }
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  log_event("info", "job.end",
-            {{"request_id", job.request_id}, {"status", status_name(a.status)}, {"seconds", seconds}});
+  seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return a;
 }
 
