@@ -410,7 +410,7 @@ Eigen::VectorXd Assembler::initial_strain_load() const {
   return f;
 }
 
-Eigen::VectorXd Assembler::stiffness_times(const Eigen::VectorXd& u_all) const {
+Eigen::VectorXd Assembler::stiffness_times(const Eigen::VectorXd& u_all, bool fixed_rows_only) const {
   if (static_cast<std::size_t>(u_all.size()) != dofs_.size()) {
     throw std::invalid_argument("Assembler::stiffness_times: vector has " + std::to_string(u_all.size()) +
                                 " entries, expected " + std::to_string(dofs_.size()));
@@ -422,6 +422,10 @@ Eigen::VectorXd Assembler::stiffness_times(const Eigen::VectorXd& u_all) const {
       if constexpr (is_continuum<K>() || is_spring<K>()) {
         for_each_element<K>(model_, b, [&](std::size_t, auto nodes, const auto& X, const Material* m) {
           const auto l = local_dofs(dofs_, nodes, K::dofs_per_node);
+          // A fixed row gets the same terms in the same order either way, so reactions are unchanged.
+          if (fixed_rows_only && std::none_of(l.dof.begin(), l.dof.begin() + l.size,
+                                              [&](std::int64_t d) { return dofs_.is_fixed(d); }))
+            return;
           typename K::Vector ue;
           for (int i = 0; i < l.size; ++i) ue[i] = u_all[l.dof[static_cast<std::size_t>(i)]];
           const typename K::Vector fe = K::stiffness(X, m, block.section) * ue;

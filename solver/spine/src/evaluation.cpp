@@ -183,12 +183,13 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   res.stht_peak = res.stht[k];
   res.stht_peak_frequency_hz = res.frequency_hz[k];
 
-  std::optional<fe::StressRecovery> static_stress;
-  if (pm.preload && !model.discs.empty()) static_stress.emplace(model.model, pm.preload->displacement);
   for (std::size_t d = 0; d < model.discs.size(); ++d) {
     DiscPressure p;
     p.level = model.discs[d].level;
-    p.static_mpa = static_stress ? static_stress->set_pressure(model.discs[d].nucleus_set) : 0.0;
+    // Only the nucleus elements: a StressRecovery of the whole model would recompute every element.
+    p.static_mpa = pm.preload ? fe::hydrostatic_pressure(fe::StressRecovery::set_average(
+                                    model.model, model.discs[d].nucleus_set, pm.preload->displacement))
+                              : 0.0;
     for (const auto& s : samples) p.dynamic_mpa = std::max(p.dynamic_mpa, s.pressure_amp.at(d));
     p.max_mpa = p.static_mpa + p.dynamic_mpa;
     require_finite(p.max_mpa, fmt::format("nucleus pressure of disc {}", p.level));

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "evaluation_internal.hpp"
+#include "seatpan/fe/linear_solver.hpp"
 #include "seatpan/fe/units.hpp"
 
 namespace seatpan::spine {
@@ -14,12 +15,19 @@ PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geom
     throw std::invalid_argument(fmt::format("evaluation: mode count {} must be at least 1", count));
   PrestressedModes out;
   out.system = std::make_shared<const fe::System>(model.model);
-  if (model.model.gravity.squaredNorm() > 0.0) out.preload = fe::static_analysis(*out.system);
+  // One solver for the whole pipeline: K (static), K + K_G - σM (shift-invert) and K + K_G (harmonic
+  // residual correction, through ModalResult::solver) live on one pattern, so they share one symbolic
+  // analysis and one factor allocation.
+  const auto& system = out.system;
+  auto solver =
+      std::make_shared<fe::CholeskySolver>([system](Eigen::Index q) { return system->describe_q(q); });
+  if (model.model.gravity.squaredNorm() > 0.0)
+    out.preload = fe::static_analysis(*out.system, {}, solver.get());
   out.prestressed = out.preload.has_value() && geometric_stiffness;
   fe::ModalOptions mo;
   // A lumped chain has fewer dofs than the modes asked for: all of its modes are then the answer.
   mo.count = std::min<int>(count, static_cast<int>(out.system->size()));
-  out.modal = fe::ModalAnalysis(out.system).solve(mo, out.prestress());
+  out.modal = fe::ModalAnalysis(out.system).solve(mo, out.prestress(), std::move(solver));
   return out;
 }
 

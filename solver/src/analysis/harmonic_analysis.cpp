@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -175,24 +176,32 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
             "constrain the model or set residual_correction = false");
       }
     }
-    CholeskySolver solver([&system](Eigen::Index q) { return system.describe_q(q); });
-    solver.factorize(*modal.stiffness, "harmonic residual correction");
-    residual = solver.solve(F) - Phi * (Fm_.array() / lambda.array()).matrix();
+    // The modal analysis' solver when there is one (its symbolic analysis and factor memory are reused;
+    // the numeric factor of K - σM is no longer needed), else a new one.
+    std::shared_ptr<CholeskySolver> solver = modal.solver;
+    if (!solver)
+      solver = std::make_shared<CholeskySolver>([&system](Eigen::Index q) { return system.describe_q(q); });
+    solver->factorize(*modal.stiffness, "harmonic residual correction");
+    residual = solver->solve(F) - Phi * (Fm_.array() / lambda.array()).matrix();
   }
 
   const SparseMatrix O = output_operator(system, o);
   OPhi_ = O * Phi;
   Oresidual_ = O * residual;
-  // Set stresses of every mode and of the residual, so each frequency is a small product.
-  for (const auto& set : o.element_sets) {
-    Eigen::Matrix<double, 6, Eigen::Dynamic> S(6, m);
-    for (Eigen::Index j = 0; j < m; ++j) {
-      S.col(j) = StressRecovery::set_average(
-          system.model(), set, system.nodal_translations(system.expand(Eigen::VectorXd(Phi.col(j)))), true);
+  // Set stresses of every mode and of the residual (the last field), so each frequency is a small
+  // product. The nodal fields are expanded once, not once per set.
+  if (!o.element_sets.empty()) {
+    std::vector<Eigen::VectorXd> u;
+    for (Eigen::Index j = 0; j < m; ++j)
+      u.push_back(system.nodal_translations(system.expand(Eigen::VectorXd(Phi.col(j)))));
+    u.push_back(system.nodal_translations(system.expand(residual)));
+    for (const auto& set : o.element_sets) {
+      const auto s = StressRecovery::set_averages_linear(system.model(), set, u);
+      Eigen::Matrix<double, 6, Eigen::Dynamic> S(6, m);
+      for (Eigen::Index j = 0; j < m; ++j) S.col(j) = s[static_cast<std::size_t>(j)];
+      mode_stress_.push_back(S);
+      residual_stress_.push_back(s.back());
     }
-    mode_stress_.push_back(S);
-    residual_stress_.push_back(StressRecovery::set_average(
-        system.model(), set, system.nodal_translations(system.expand(residual)), true));
   }
 }
 

@@ -4,7 +4,9 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,8 +28,8 @@ std::string unstable(const std::string& why) { return "prestress unstable (buckl
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const System& system)
-      : K_(K), M_(M), solver_([&system](Eigen::Index q) { return system.describe_q(q); }) {}
+  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver)
+      : K_(K), M_(M), solver_(solver) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
@@ -47,7 +49,30 @@ class ShiftInvert {
  private:
   const SparseMatrix& K_;
   const SparseMatrix& M_;
-  CholeskySolver solver_;
+  CholeskySolver& solver_;
+};
+
+// y = M x for Spectra's B-inner products. Its Lanczos step asks for M f twice for the same residual f
+// (norm(f), then Vᵀ M f in the orthogonality test, again after each re-orthogonalisation), and a product
+// with M costs about as much as a solve with the factor: the last product is kept and returned, bit for
+// bit, when the same x comes again.
+class MassProduct : public Spectra::SparseSymMatProd<double> {
+ public:
+  explicit MassProduct(const fe::SparseMatrix& M)
+      : SparseSymMatProd(M), last_x_(M.rows()), last_y_(M.rows()) {}
+  void perform_op(const double* x, double* y) const {
+    const auto n = static_cast<std::size_t>(rows());
+    if (!valid_ || std::memcmp(x, last_x_.data(), n * sizeof(double)) != 0) {
+      SparseSymMatProd::perform_op(x, last_y_.data());
+      std::copy(x, x + n, last_x_.data());
+      valid_ = true;
+    }
+    std::copy(last_y_.data(), last_y_.data() + n, y);
+  }
+
+ private:
+  mutable Eigen::VectorXd last_x_, last_y_;
+  mutable bool valid_ = false;
 };
 
 struct Eigenpairs {
@@ -86,15 +111,14 @@ Eigenpairs dense_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, double
   return p;
 }
 
-Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const System& system,
+Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver,
                               const ModalOptions& o, int nev) {
   const auto n = K.rows();
   const auto ncv = static_cast<Eigen::Index>(std::min<Eigen::Index>(n, std::max(2 * nev + 1, nev + 20)));
-  ShiftInvert op(K, M, system);
-  Spectra::SparseSymMatProd<double> Bop(M);
-  Spectra::SymGEigsShiftSolver<ShiftInvert, Spectra::SparseSymMatProd<double>,
-                               Spectra::GEigsMode::ShiftInvert>
-      es(op, Bop, nev, ncv, o.shift);
+  ShiftInvert op(K, M, solver);
+  MassProduct Bop(M);
+  Spectra::SymGEigsShiftSolver<ShiftInvert, MassProduct, Spectra::GEigsMode::ShiftInvert> es(op, Bop, nev,
+                                                                                             ncv, o.shift);
   es.init();
   const auto converged = es.compute(Spectra::SortRule::LargestMagn, o.max_iterations, o.tolerance,
                                     Spectra::SortRule::SmallestAlge);
@@ -113,7 +137,8 @@ ModalAnalysis::ModalAnalysis(std::shared_ptr<const System> system) : system_(std
   if (!system_) throw std::invalid_argument("ModalAnalysis: null system");
 }
 
-ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult* prestress) const {
+ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult* prestress,
+                                 std::shared_ptr<CholeskySolver> solver) const {
   const System& system = *system_;
   if (options.count < 1) throw std::invalid_argument("modal analysis: count must be at least 1");
   if (!(options.shift < 0.0) || !std::isfinite(options.shift)) {
@@ -127,9 +152,11 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
   const int count = static_cast<int>(std::min<Eigen::Index>(options.count, n));
   const int wanted = count + std::max(options.extra, 0);
 
-  Eigenpairs pairs = (n <= 2 * static_cast<Eigen::Index>(wanted) + 1)
-                         ? dense_eigenpairs(*K, M, options.shift, count)
-                         : lanczos_eigenpairs(*K, M, system, options, wanted);
+  const bool dense = n <= 2 * static_cast<Eigen::Index>(wanted) + 1;
+  if (!dense && !solver)
+    solver = std::make_shared<CholeskySolver>([sys = system_](Eigen::Index q) { return sys->describe_q(q); });
+  Eigenpairs pairs = dense ? dense_eigenpairs(*K, M, options.shift, count)
+                           : lanczos_eigenpairs(*K, M, *solver, options, wanted);
   const auto m = std::min<Eigen::Index>(count, pairs.values.size());
 
   double stiffness_scale = 0.0;
@@ -140,6 +167,7 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
   r.dofs = system.size();
   r.prestressed = prestress != nullptr;
   r.stiffness = K;
+  if (!dense) r.solver = std::move(solver);
   r.eigenvalues = pairs.values.head(m);
   r.modes = pairs.vectors.leftCols(m);
   for (Eigen::Index j = 0; j < m; ++j) {

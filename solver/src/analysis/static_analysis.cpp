@@ -1,13 +1,14 @@
 #include "seatpan/fe/analysis/static_analysis.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "seatpan/fe/linear_solver.hpp"
 
 namespace seatpan::fe {
 
-StaticResult static_analysis(const System& system, const StaticOptions& options) {
+StaticResult static_analysis(const System& system, const StaticOptions& options, CholeskySolver* shared) {
   const Model& model = system.model();
   const DofMap& dofs = system.dofs();
   const Assembler& assembler = system.assembler();
@@ -35,7 +36,9 @@ StaticResult static_analysis(const System& system, const StaticOptions& options)
     f_all[d] += force.value;
   }
 
-  CholeskySolver solver([&system](Eigen::Index q) { return system.describe_q(q); });
+  std::optional<CholeskySolver> local;
+  CholeskySolver& solver =
+      shared ? *shared : local.emplace([&system](Eigen::Index q) { return system.describe_q(q); });
   solver.factorize(system.K(), "static analysis");
   const Eigen::VectorXd q = solver.solve(assembler.reduce(f_all));
 
@@ -45,7 +48,7 @@ StaticResult static_analysis(const System& system, const StaticOptions& options)
   result.displacement = system.nodal_translations(result.dofs);
   // Reactions: what the base must supply at the fixed dofs, K_all u_all - f_all (zero elsewhere, except
   // at rigid-coupling slaves, whose constraint forces are internal and not reported).
-  const Eigen::VectorXd residual = assembler.stiffness_times(result.dofs) - f_all;
+  const Eigen::VectorXd residual = assembler.stiffness_times(result.dofs, true) - f_all;
   result.reactions = Eigen::VectorXd::Zero(residual.size());
   for (Eigen::Index d = 0; d < residual.size(); ++d) {
     if (!dofs.is_fixed(d)) continue;

@@ -75,4 +75,23 @@ Voigt StressRecovery::set_average(const Model& model, const std::string& set,
   return finish(set, sum, volume);
 }
 
+std::vector<Voigt> StressRecovery::set_averages_linear(const Model& model, const std::string& set,
+                                                       const std::vector<Eigen::VectorXd>& fields) {
+  std::vector<Voigt> sum(fields.size(), Voigt::Zero());
+  std::vector<double> volume(fields.size(), 0.0);
+  if (fields.empty()) return {};
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(fields.front().size());
+  // Per field, the same terms in the same order as set_average(..., true).
+  for (const auto& e : find_set(model, set)) {
+    const ElementStress s0 = element_stress(model, e, zero);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      accumulate(element_stress(model, e, fields[i]), 1.0, sum[i], volume[i]);
+      accumulate(s0, -1.0, sum[i], volume[i]);
+    }
+  }
+  std::vector<Voigt> out;
+  for (std::size_t i = 0; i < fields.size(); ++i) out.push_back(finish(set, sum[i], volume[i]));
+  return out;
+}
+
 }  // namespace seatpan::fe

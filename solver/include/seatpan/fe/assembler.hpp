@@ -44,8 +44,10 @@ class Assembler {
   // translation = g, base-inertia loads with translation = the excitation direction.
   Eigen::VectorXd mass_times_translation(const Vec3& translation, MassKind kind = MassKind::Consistent) const;
   Eigen::VectorXd initial_strain_load() const;  // equivalent nodal forces of pre-strained trusses/springs
-  Eigen::VectorXd stiffness_times(const Eigen::VectorXd& u_all) const;  // K_all u_all, element by element
-  Eigen::VectorXd reduce(const Eigen::VectorXd& f_all) const;           // Tᵀ f
+  // K_all u_all, element by element. fixed_rows_only: only the rows of fixed dofs are wanted (reactions),
+  // so elements without a fixed dof are skipped; the other rows are then incomplete.
+  Eigen::VectorXd stiffness_times(const Eigen::VectorXd& u_all, bool fixed_rows_only = false) const;
+  Eigen::VectorXd reduce(const Eigen::VectorXd& f_all) const;  // Tᵀ f
 
   const Model& model() const { return model_; }
   const DofMap& dofs() const { return dofs_; }

@@ -16,6 +16,8 @@
 
 namespace seatpan::fe {
 
+class CholeskySolver;
+
 struct ModalOptions {
   int count = 10;       // modes wanted
   int extra = 4;        // extra modes iterated (clusters and multiplicities converge reliably)
@@ -36,6 +38,10 @@ struct ModalResult {
   bool prestressed = false;
   // The stiffness the modes belong to (K or K + K_G), kept for the harmonic residual correction.
   std::shared_ptr<const SparseMatrix> stiffness;
+  // The solver the shift-invert Lanczos factorised stiffness - σM with (null for the dense path). The
+  // harmonic residual correction refactorises it with `stiffness`: same pattern, so the symbolic
+  // analysis and the factor's memory are reused. Copies of a result share it (not thread-safe).
+  std::shared_ptr<CholeskySolver> solver;
 };
 
 class ModalAnalysis {
@@ -46,7 +52,10 @@ class ModalAnalysis {
   // prestress: a static state whose geometric stiffness is added (K + K_G). Throws
   // SingularModelError "prestress unstable (buckling)" when K + K_G - σM cannot be factorised or a
   // clearly negative eigenvalue appears; std::runtime_error when Lanczos does not converge.
-  ModalResult solve(const ModalOptions& options = {}, const StaticResult* prestress = nullptr) const;
+  // solver: factorised in place of a new one (e.g. the one the static preload used: the symbolic
+  // analysis of the shared pattern and the factor's memory are reused); ends up in ModalResult::solver.
+  ModalResult solve(const ModalOptions& options = {}, const StaticResult* prestress = nullptr,
+                    std::shared_ptr<CholeskySolver> solver = nullptr) const;
 
   const System& system() const { return *system_; }
 

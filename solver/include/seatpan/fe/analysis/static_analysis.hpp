@@ -10,6 +10,8 @@
 
 namespace seatpan::fe {
 
+class CholeskySolver;
+
 struct NodalForce {
   std::int32_t node = -1;
   int component = UZ;  // UX..RZ (moments need a node with rotations)
@@ -31,8 +33,11 @@ struct StaticResult {
 };
 
 // Throws SingularModelError ("model is singular/unstable: ...") naming the dof where the
-// factorisation failed when K is not positive definite.
-StaticResult static_analysis(const System& system, const StaticOptions& options = {});
+// factorisation failed when K is not positive definite. `solver`, when given, is factorised in place of
+// a local one: a pipeline passes the same solver on to the modal analysis, so every matrix on the
+// System's pattern shares one symbolic analysis and one factor allocation.
+StaticResult static_analysis(const System& system, const StaticOptions& options = {},
+                             CholeskySolver* solver = nullptr);
 StaticResult static_analysis(const Model& model, const StaticOptions& options = {});
 
 }  // namespace seatpan::fe

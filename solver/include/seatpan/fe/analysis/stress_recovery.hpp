@@ -4,6 +4,7 @@
 // Springs, dashpots and point masses carry no stress (ElementStress with points == 0, volume 0).
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "seatpan/fe/assembler.hpp"
 #include "seatpan/fe/elements/element.hpp"
@@ -31,6 +32,10 @@ class StressRecovery {
   // linear in u and may be applied to real and imaginary parts separately.
   static Voigt set_average(const Model& model, const std::string& set, const Eigen::VectorXd& displacement,
                            bool linear = false);
+  // set_average(model, set, fields[i], true) for every field, bit for bit, with the stress at u = 0 of
+  // each element computed once instead of once per field (the harmonic set-up: every mode of every set).
+  static std::vector<Voigt> set_averages_linear(const Model& model, const std::string& set,
+                                                const std::vector<Eigen::VectorXd>& fields);
 
  private:
   const Model& model_;
