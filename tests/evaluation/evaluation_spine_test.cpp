@@ -108,15 +108,14 @@ namespace {
 
 // Regression of the coarse m50 spine at 0 deg, full pipeline with K_G, measured 2026-12-15 (after the
 // facet springs were made objective, docs/model.md 5, and the fibre laminate's K_G became a tension field,
-// docs/model.md 8) with bench/spine/validation_study. Tolerances from the mesh-convergence study
-// (docs/validation.md 6, with K_G): coarse -> default moved f1..f4 by +3.1/+1.2/+1.3/-0.1 % and the STHT
-// peak by +0.6 % (its frequency +0.5 %), so 5 % on the sway mode 1, 1.5 % on modes 2 and 3 and 1 % on
-// mode 4 and the STHT flag a model change beyond discretisation error; the L4-L5 nucleus pressure moved
-// 9.0 %, so it is held to 10 %.
+// docs/model.md 8) with bench/spine/validation_study. The coarse level lies 9-13 % from the converged
+// (fine) frequencies and L4-L5 pressure and 1.6 % from the STHT peak (docs/validation.md 6), so this is a
+// regression, not an accuracy claim: 1 % on the frequencies and the STHT peak, 2 % on the pressure, well
+// inside that discretisation error, flag a model change before it could hide in it.
 TEST(evaluation, CoarseSpineRegression) {
   const auto& r = coarse_result();
   const double f_ref[4] = {1.003, 2.479, 3.468, 6.493};
-  const double f_tol[4] = {0.05, 0.015, 0.015, 0.01};
+  const double f_tol[4] = {0.01, 0.01, 0.01, 0.01};
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(r.modes[i].frequency_hz, f_ref[i], f_tol[i] * f_ref[i]) << "mode " << i + 1;
   EXPECT_NEAR(r.stht_peak, 1.5946, 0.01 * 1.5946);
@@ -124,7 +123,7 @@ TEST(evaluation, CoarseSpineRegression) {
   double l45 = -1.0;
   for (const auto& d : r.discs)
     if (d.level == "L4-L5") l45 = d.static_mpa;
-  EXPECT_NEAR(l45, 0.4797, 0.10 * 0.4797);
+  EXPECT_NEAR(l45, 0.4797, 0.02 * 0.4797);
 }
 
 }  // namespace
