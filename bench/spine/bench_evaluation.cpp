@@ -1,9 +1,9 @@
-// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only]: one evaluation
-// (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh level
-// (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same prestressed
-// stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and prints the
-// size of the factor it predicts (to see whether a level fits in memory before running it). Figures only:
-// never pass/fail on time.
+// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only] [--static-only]: one
+// evaluation (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh
+// level (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same
+// prestressed stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and
+// prints the size of the factor it predicts (to see whether a level fits in memory before running it).
+// Figures only: never pass/fail on time.
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -15,6 +15,7 @@
 
 #include "seatpan/fe/analysis/geometric_stiffness.hpp"
 #include "seatpan/fe/analysis/static_analysis.hpp"
+#include "seatpan/fe/analysis/stress_recovery.hpp"
 #include "seatpan/fe/linear_solver.hpp"
 #include "seatpan/fe/system.hpp"
 #include "seatpan/spine/evaluation.hpp"
@@ -32,7 +33,7 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
-void bench(const std::string& level, double angle, bool kg, bool analyse_only) {
+void bench(const std::string& level, double angle, bool kg, bool analyse_only, bool static_only) {
   using clock = std::chrono::steady_clock;
   seatpan::spine::SpineModelSpec spec;
   spec.mesh = level;
@@ -41,6 +42,25 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only) {
   const auto model = seatpan::spine::build_spine_model(spec);
   const double t_build = seconds_since(t0);
 
+  if (static_only) {
+    const seatpan::fe::System system(model.model);
+    t0 = clock::now();
+    const auto pre = seatpan::fe::static_analysis(system);
+    const double t_static = seconds_since(t0);
+    double l45 = 0.0, pmax = 0.0;
+    std::string at;
+    for (const auto& d : model.discs) {
+      const double p = seatpan::fe::hydrostatic_pressure(
+          seatpan::fe::StressRecovery::set_average(model.model, d.nucleus_set, pre.displacement));
+      if (d.level == "L4-L5") l45 = p;
+      if (p > pmax) pmax = p, at = d.level;
+    }
+    fmt::print(
+        "{:8s} dofs {:8d}  build {:7.3f} s  static preload {:8.3f} s  L4-L5 static {:.4f} MPa  largest "
+        "static {:.4f} MPa at {}  peak RSS {:8.1f} MiB\n",
+        level, pre.unknowns, t_build, t_static, l45, pmax, at, peak_rss_mib());
+    return;
+  }
   if (analyse_only) {
     const seatpan::fe::System system(model.model);
     const auto K = seatpan::fe::effective_stiffness(system, nullptr);
@@ -96,13 +116,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> levels;
   double angle = 0.0;
   bool kg = true;
-  bool analyse_only = false;
+  bool analyse_only = false, static_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-geometric-stiffness") {
       kg = false;
     } else if (a == "--analyse-only") {
       analyse_only = true;
+    } else if (a == "--static-only") {
+      static_only = true;
     } else if (a == "--angle" && i + 1 < argc) {
       angle = std::atof(argv[++i]);
     } else {
@@ -114,7 +136,7 @@ int main(int argc, char** argv) {
   fmt::print("bench_evaluation: angle {} deg, K_G {}, OMP_NUM_THREADS={}\n", angle, kg ? "on" : "off",
              threads ? threads : "(unset)");
   try {
-    for (const auto& l : levels) bench(l, angle, kg, analyse_only);
+    for (const auto& l : levels) bench(l, angle, kg, analyse_only, static_only);
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_evaluation: {}\n", e.what());
     return 1;
