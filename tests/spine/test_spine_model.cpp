@@ -29,9 +29,11 @@ const SpineModel& coarse_m50() {
 
 TEST(SpineModel, DofCountsPerMeshLevel) {
   EXPECT_LT(coarse_m50().dofs, 20000u);
+  // "~100k": 132 081 dofs (77 415 free) since the mesh-convergence study gave default 5 disc and 8
+  // posterior layers (docs/validation.md 6).
   const SpineModel def = build("default");
   EXPECT_GT(def.dofs, 80000u);
-  EXPECT_LT(def.dofs, 130000u);
+  EXPECT_LT(def.dofs, 150000u);
   // fine builds in about 2 s, so it is built rather than estimated.
   const SpineModel fine = build("fine");
   EXPECT_GE(fine.dofs, 1000000u);
