@@ -244,8 +244,9 @@ void Service::handle(const seatpan_DesignRequest& r) {
 void Service::work() {
   while (auto job = queue_.pop()) {
     ++running_;
-    double seconds = 0;
-    Answer a = execute(**job, seconds);
+    const auto t0 = Clock::now();
+    Answer a = execute(**job);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     const seatpan_Status status = a.status;
     finish((*job)->client_id, (*job)->request_id, (*job)->seq, (*job)->content_key, std::move(a), true);
     {
@@ -259,7 +260,7 @@ void Service::work() {
   }
 }
 
-Answer Service::execute(Job& job, double& seconds) {
+Answer Service::execute(Job& job) {
   const auto t0 = Clock::now();
   log_event("info", "job.start", {{"request_id", job.request_id}, {"model", job.spec.model}});
   Answer a;
@@ -291,7 +292,6 @@ Answer Service::execute(Job& job, double& seconds) {
     a.status = seatpan_SOLVER_FAILURE;
     a.message = fmt::format("solver failure: {}", e.what());
   }
-  seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return a;
 }
 

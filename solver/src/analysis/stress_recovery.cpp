@@ -77,20 +77,21 @@ Voigt StressRecovery::set_average(const Model& model, const std::string& set,
 
 std::vector<Voigt> StressRecovery::set_averages_linear(const Model& model, const std::string& set,
                                                        const std::vector<Eigen::VectorXd>& fields) {
-  std::vector<Voigt> sum(fields.size(), Voigt::Zero());
-  std::vector<double> volume(fields.size(), 0.0);
   if (fields.empty()) return {};
+  std::vector<Voigt> sum(fields.size(), Voigt::Zero());
+  double volume = 0.0;  // the same for every field: the integration weights are geometry
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(fields.front().size());
   // Per field, the same terms in the same order as set_average(..., true).
   for (const auto& e : find_set(model, set)) {
     const ElementStress s0 = element_stress(model, e, zero);
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      accumulate(element_stress(model, e, fields[i]), 1.0, sum[i], volume[i]);
-      accumulate(s0, -1.0, sum[i], volume[i]);
+      double unused = 0.0;  // the first field adds the volume, in set_average's order
+      accumulate(element_stress(model, e, fields[i]), 1.0, sum[i], i == 0 ? volume : unused);
+      accumulate(s0, -1.0, sum[i], volume);  // sign < 0: adds no volume
     }
   }
   std::vector<Voigt> out;
-  for (std::size_t i = 0; i < fields.size(); ++i) out.push_back(finish(set, sum[i], volume[i]));
+  for (const auto& s : sum) out.push_back(finish(set, s, volume));
   return out;
 }
 

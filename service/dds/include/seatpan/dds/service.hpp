@@ -71,8 +71,7 @@ class Service {
   void take_requests();
   void handle(const seatpan_DesignRequest& r);
   void work();
-  // Runs the job; `seconds` is its duration, for the job.end log line written after the result.
-  Answer execute(Job& job, double& seconds);
+  Answer execute(Job& job);
   void cancel_job(Job& job, CancelReason why);
   // Stores (unless told otherwise) and publishes the one final answer to a request.
   void finish(const std::string& client_id, const std::string& request_id, unsigned long long seq,
