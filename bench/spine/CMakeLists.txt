@@ -4,3 +4,6 @@ target_link_libraries(bench_evaluation PRIVATE seatpan_spine)
 # The validation figures of docs/validation.md: modes, STHT peak and disc pressures against seat-pan angle.
 add_executable(validation_study validation_study.cpp)
 target_link_libraries(validation_study PRIVATE seatpan_spine)
+# The calibration of docs/validation.md §8: NLopt fit of the stabilisation parameters to Table 5.
+add_executable(calibration_study calibration_study.cpp)
+target_link_libraries(calibration_study PRIVATE seatpan_spine NLopt::nlopt CLI11::CLI11)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/evaluation.hpp"
 #include "seatpan/spine/spine_model.hpp"
 
@@ -124,6 +125,34 @@ TEST(evaluation, CoarseSpineRegression) {
   for (const auto& d : r.discs)
     if (d.level == "L4-L5") l45 = d.static_mpa;
   EXPECT_NEAR(l45, 0.4797, 0.02 * 0.4797);
+}
+
+}  // namespace
+}  // namespace seatpan
+
+namespace seatpan {
+namespace {
+
+// The calibration study (docs/validation.md 8) varies the stabilisation parameters in memory through
+// build_spine_model(spec, data). An unchanged copy of the data must give the very same model, and the
+// parameter must reach it: mode 1 is the head-neck mode, governed by the cervical muscle springs
+// (measured 1.003 Hz -> 0.66 Hz at 0 N/mm), while the masses do not change.
+TEST(evaluation, ExplicitAnatomyDataReachesTheModel) {
+  spine::SpineModelSpec spec;
+  spec.mesh = "coarse";
+  spine::AnatomyData data = spine::default_anatomy();
+  const auto same = spine::modes(spine::build_spine_model(spec, data), 4);
+  const auto reference = spine::modes(spine::build_spine_model(spec), 4);
+  ASSERT_EQ(same.size(), reference.size());
+  for (std::size_t i = 0; i < same.size(); ++i)
+    EXPECT_EQ(same[i].frequency_hz, reference[i].frequency_hz) << "mode " << i + 1;
+
+  data.muscle_k.at("cervical") = 0.0;
+  const auto model = spine::build_spine_model(spec, data);
+  EXPECT_NEAR(model.masses.total_kg, spine::build_spine_model(spec).masses.total_kg, 1e-12);
+  const auto softer = spine::modes(model, 4);
+  EXPECT_LT(softer[0].frequency_hz, 0.8 * reference[0].frequency_hz);
+  EXPECT_GT(softer[0].frequency_hz, 0.3 * reference[0].frequency_hz);  // still stable, same mode
 }
 
 }  // namespace

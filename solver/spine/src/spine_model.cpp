@@ -161,8 +161,9 @@ TissueSeat add_tissue_seat(ColumnMesher& mesher, const AnatomyData& data, const 
 
 }  // namespace
 
-SpineModel build_spine_model(const SpineModelSpec& spec) {
-  const AnatomyData& data = default_anatomy();
+SpineModel build_spine_model(const SpineModelSpec& spec) { return build_spine_model(spec, default_anatomy()); }
+
+SpineModel build_spine_model(const SpineModelSpec& spec, const AnatomyData& data) {
   if (!std::isfinite(spec.seat_pan_angle_deg) || spec.seat_pan_angle_deg < 0.0 ||
       spec.seat_pan_angle_deg > 40.0)
     throw std::invalid_argument(

@@ -10,6 +10,8 @@
 
 namespace seatpan::spine {
 
+struct AnatomyData;  // seatpan/spine/anatomy.hpp
+
 struct SpineModelSpec {
   std::string occupant = "m50";  // f05 | m50 | m95 (ignored when body_mass_kg and stature_m are > 0)
   double body_mass_kg = 0.0;
@@ -82,6 +84,9 @@ struct SpineModel {
 // Throws std::invalid_argument naming the field for an unknown occupant/mesh/seat_contact, an angle
 // outside 0..40 or a contact_stiffness_scale that is not > 0.
 SpineModel build_spine_model(const SpineModelSpec& spec);
+// The same from an explicit data set instead of default_anatomy() (calibration studies vary the
+// stabilisation parameters in memory; the data must have passed load_anatomy's validation).
+SpineModel build_spine_model(const SpineModelSpec& spec, const AnatomyData& data);
 
 // One motion segment (two vertebrae, their disc, ligaments and facets), straight (no wedge), for the
 // axial-stiffness sanity check. The lower vertebra's bottom plane is "base" (fixed); the upper one's top
