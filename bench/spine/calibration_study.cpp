@@ -13,8 +13,8 @@
 //
 // A parameter set whose preloaded model is unstable (static preload or K_G buckling) is a real outcome,
 // not an error: it scores a fixed penalty above any stable set, and the fit moves away from it.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -55,8 +55,10 @@ const std::vector<Parameter>& parameters() {
 void set_parameters(AnatomyData& data, const std::vector<double>& x) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Parameter& p = parameters()[i];
-    if (p.scalar) data.*p.scalar = x[i];
-    else data.muscle_k.at(p.muscle_region) = x[i];
+    if (p.scalar)
+      data.*p.scalar = x[i];
+    else
+      data.muscle_k.at(p.muscle_region) = x[i];
   }
 }
 
@@ -122,7 +124,6 @@ Measured measure(const AnatomyData& data, const seatpan::spine::SpineModelSpec& 
   return m;
 }
 
-
 double objective(const std::vector<double>& free_x, std::vector<double>& /*grad: derivative-free*/,
                  void* ctx) {
   auto& fit = *static_cast<Fit*>(ctx);
@@ -164,7 +165,8 @@ int main(int argc, char** argv) {
   double xtol = 1e-3;
   std::vector<std::string> fixed;
   bool with_pressure = false;
-  app.add_option("--mesh", mesh, "mesh level of the fit")->check(CLI::IsMember({"coarse", "default", "fine"}));
+  app.add_option("--mesh", mesh, "mesh level of the fit")
+      ->check(CLI::IsMember({"coarse", "default", "fine"}));
   app.add_option("--validate-mesh", validate_mesh, "also evaluate the fitted set on this level")
       ->check(CLI::IsMember({"coarse", "default", "fine"}));
   app.add_option("--algorithm", algorithm, "NLopt derivative-free algorithm")
@@ -205,10 +207,11 @@ int main(int argc, char** argv) {
     const Measured m0 = measure(fit.base, fit.spec, with_pressure, &why0);
     const Measured m1 = measure(fitted, fit.spec, with_pressure, &why1);
     const auto &f0 = m0.f, &f1 = m1.f;
-    fmt::print("NLopt {} on `{}`, fitted data: Table 5 literature{}; {} evaluations, result code {}, "
-               "misfit {:.5f} -> {:.5f}\n\n",
-               algorithm, mesh, with_pressure ? " + L4-L5 static pressure" : "", fit.evaluations,
-               static_cast<int>(res), misfit(m0, with_pressure), J);
+    fmt::print(
+        "NLopt {} on `{}`, fitted data: Table 5 literature{}; {} evaluations, result code {}, "
+        "misfit {:.5f} -> {:.5f}\n\n",
+        algorithm, mesh, with_pressure ? " + L4-L5 static pressure" : "", fit.evaluations,
+        static_cast<int>(res), misfit(m0, with_pressure), J);
     fmt::print("| parameter | range | data-file value | fitted |\n|---|---|---|---|\n");
     for (std::size_t i = 0; i < x.size(); ++i) {
       const bool is_free = std::find(fit.free.begin(), fit.free.end(), i) != fit.free.end();
@@ -219,18 +222,20 @@ int main(int argc, char** argv) {
                      ? fmt::format("{:.4f} (at a bound)", x[i])
                      : fmt::format("{:.4f}", x[i]));
     }
-    fmt::print("\n| mode | Table 5 literature (fitted) | data-file value | fitted | fitted vs literature |\n"
-               "|---|---|---|---|---|\n");
+    fmt::print(
+        "\n| mode | Table 5 literature (fitted) | data-file value | fitted | fitted vs literature |\n"
+        "|---|---|---|---|---|\n");
     for (std::size_t i = 0; i < 4; ++i)
-      fmt::print("| {} | {} | {} | {} | {} |\n", i + 1, kTable5Literature[i],
-                 i < f0.size() ? fmt::format("{:.3f}", f0[i]) : "unstable",
-                 i < f1.size() ? fmt::format("{:.3f}", f1[i]) : "unstable",
-                 i < f1.size() ? fmt::format("{:+.1f} %", 100.0 * (f1[i] / kTable5Literature[i] - 1.0))
-                               : "-");
+      fmt::print(
+          "| {} | {} | {} | {} | {} |\n", i + 1, kTable5Literature[i],
+          i < f0.size() ? fmt::format("{:.3f}", f0[i]) : "unstable",
+          i < f1.size() ? fmt::format("{:.3f}", f1[i]) : "unstable",
+          i < f1.size() ? fmt::format("{:+.1f} %", 100.0 * (f1[i] / kTable5Literature[i] - 1.0)) : "-");
     fmt::print("\nHeld-out data (STHT principal resonance 4-6 Hz, peak 1.3-2{}):\n\n",
                with_pressure ? "" : "; L4-L5 static 0.46 MPa");
-    fmt::print("| parameters | mesh | f1 | f2 | f3 | f4 | STHT peak | L4-L5 static (MPa) |\n"
-               "|---|---|---|---|---|---|---|---|\n");
+    fmt::print(
+        "| parameters | mesh | f1 | f2 | f3 | f4 | STHT peak | L4-L5 static (MPa) |\n"
+        "|---|---|---|---|---|---|---|---|\n");
     report_held_out(fit.base, mesh, "data file");
     report_held_out(fitted, mesh, "fitted");
     if (!validate_mesh.empty() && validate_mesh != mesh) {

@@ -81,3 +81,36 @@ TEST(HarmonicTruncation, ModalWithResidualMatchesDirectWithinOnePercent) {
   // Dynamic pressure is non-trivial: the base of the column carries the inertia of everything above.
   EXPECT_GT(std::abs(direct.set_pressure[0][0]), 0.0);
 }
+
+// The residual correction by iterative refinement on the shift-invert factor (ModalResult::solver, the
+// Lanczos path) against the same correction from a factorisation of K of its own (a copy of the modal
+// result without the solver). Both are K⁻¹F - ΦΛ⁻¹ΦᵀF; they may differ only by round-off, amplified by
+// cond(K) in the subtraction of the second form: 1e-9 relative at every frequency.
+TEST(HarmonicTruncation, RefinedResidualCorrectionEqualsFactorisedOne) {
+  const Model model = truss_column();
+  const auto system = std::make_shared<const System>(model);
+  const ModalResult modes = ModalAnalysis(system).solve({.count = 6});
+  ASSERT_TRUE(modes.solver) << "the truss column must take the Lanczos path";
+  ModalResult own_factor = modes;
+  own_factor.solver = nullptr;
+  HarmonicOptions o;
+  for (int i = 0; i < 40; ++i) o.frequencies_hz.push_back(0.5 + 19.5 * i / 39.0);
+  o.base_acceleration = 1386.9;
+  o.modal_damping = 0.2;
+  o.node_sets = {"top"};
+  o.element_sets = {"lowest"};
+  const HarmonicAnalysis h(system);
+  const HarmonicResult refined = h.solve_modal(modes, o);
+  const HarmonicResult factorised = h.solve_modal(own_factor, o);
+  std::vector<std::complex<double>> a_ref, a_fac;
+  for (std::size_t k = 0; k < o.frequencies_hz.size(); ++k) {
+    a_ref.push_back(refined.set_acceleration[0][k].z());
+    a_fac.push_back(factorised.set_acceleration[0][k].z());
+  }
+  EXPECT_LT(max_relative_error(a_ref, a_fac), 1e-9);
+  EXPECT_LT(max_relative_error(refined.set_pressure[0], factorised.set_pressure[0]), 1e-9);
+  // Without any correction the two would differ by far more: the test can fail.
+  o.residual_correction = false;
+  const HarmonicResult truncated = h.solve_modal(modes, o);
+  EXPECT_GT(max_relative_error(truncated.set_pressure[0], factorised.set_pressure[0]), 1e-6);
+}

@@ -53,7 +53,7 @@ struct Sample {
 
 class HarmonicRunner {
  public:
-  // The modal set-up (residual-correction factorisation of K, mode stresses of every nucleus set) is
+  // The modal set-up (residual correction, mode stresses of every nucleus set) is
   // done once here, not once per call: the peak refinement calls run() nine times.
   HarmonicRunner(const detail::PrestressedModes& pm, const fe::HarmonicOptions& base, bool direct)
       : pm_(pm), analysis_(pm.system), base_(base), direct_(direct) {

@@ -15,9 +15,9 @@ PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geom
     throw std::invalid_argument(fmt::format("evaluation: mode count {} must be at least 1", count));
   PrestressedModes out;
   out.system = std::make_shared<const fe::System>(model.model);
-  // One solver for the whole pipeline: K (static), K + K_G - σM (shift-invert) and K + K_G (harmonic
-  // residual correction, through ModalResult::solver) live on one pattern, so they share one symbolic
-  // analysis and one factor allocation.
+  // One solver for the whole pipeline: K (static) and K + K_G - σM (shift-invert) live on one pattern, so
+  // they share one symbolic analysis and one factor allocation; the harmonic residual correction reuses
+  // the shift-invert factor (through ModalResult::solver) by iterative refinement.
   const auto& system = out.system;
   auto solver =
       std::make_shared<fe::CholeskySolver>([system](Eigen::Index q) { return system->describe_q(q); });

@@ -176,13 +176,39 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
             "constrain the model or set residual_correction = false");
       }
     }
-    // The modal analysis' solver when there is one (its symbolic analysis and factor memory are reused;
-    // the numeric factor of K - σM is no longer needed), else a new one.
-    std::shared_ptr<CholeskySolver> solver = modal.solver;
-    if (!solver)
-      solver = std::make_shared<CholeskySolver>([&system](Eigen::Index q) { return system.describe_q(q); });
-    solver->factorize(*modal.stiffness, "harmonic residual correction");
-    residual = solver->solve(F) - Phi * (Fm_.array() / lambda.array()).matrix();
+    bool refined = false;
+    if (modal.solver) {
+      // The residual K⁻¹F - ΦΛ⁻¹ΦᵀF is exactly K⁻¹F' for the deflated load F' = F - MΦΦᵀF (KΦ = MΦΛ,
+      // Φ M-orthonormal), which avoids subtracting two nearly equal vectors. It is solved by iterative
+      // refinement on the shift-invert factor A = K - σM the modal analysis left behind, instead of a
+      // factorisation of K: x ← x + A⁻¹(F' - Kx) shrinks the component of modal index j by |σ|/(λ_j - σ),
+      // and F' has nothing left in the retained modes, so each step gains about log10(λ_{m+1}/|σ|) digits.
+      const Eigen::VectorXd Fd = F - system.M() * (Phi * Fm_);
+      residual = modal.solver->solve(Fd);
+      // Refine until a step no longer halves the correction: it has then reached the round-off floor of
+      // the solve itself (about cond(K) ε, 1e-10 of x on the spine, after two steps). Accepted when that
+      // floor is below 1e-8 of x.
+      double last = HUGE_VAL;
+      for (int step = 0; step < 20; ++step) {
+        const Eigen::VectorXd dx = modal.solver->solve(Eigen::VectorXd(Fd - *modal.stiffness * residual));
+        residual += dx;
+        const double size = dx.norm();
+        if (size <= 1e-14 * residual.norm() || size > 0.5 * last) {
+          refined = std::min(size, last) <= 1e-8 * residual.norm();
+          break;
+        }
+        last = size;
+      }
+      // Should refinement not converge (σ close to λ_1), the correction falls back to a factorisation of
+      // K on the same solver.
+    }
+    if (!refined) {
+      std::shared_ptr<CholeskySolver> solver = modal.solver;
+      if (!solver)
+        solver = std::make_shared<CholeskySolver>([&system](Eigen::Index q) { return system.describe_q(q); });
+      solver->factorize(*modal.stiffness, "harmonic residual correction");
+      residual = solver->solve(F) - Phi * (Fm_.array() / lambda.array()).matrix();
+    }
   }
 
   const SparseMatrix O = output_operator(system, o);

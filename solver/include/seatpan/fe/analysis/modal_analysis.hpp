@@ -38,9 +38,9 @@ struct ModalResult {
   bool prestressed = false;
   // The stiffness the modes belong to (K or K + K_G), kept for the harmonic residual correction.
   std::shared_ptr<const SparseMatrix> stiffness;
-  // The solver the shift-invert Lanczos factorised stiffness - σM with (null for the dense path). The
-  // harmonic residual correction refactorises it with `stiffness`: same pattern, so the symbolic
-  // analysis and the factor's memory are reused. Copies of a result share it (not thread-safe).
+  // The solver holding the shift-invert Lanczos factor of stiffness - σM (null for the dense path). The
+  // harmonic residual correction solves with `stiffness` by iterative refinement on this factor,
+  // without a factorisation of its own. Copies of a result share it (not thread-safe).
   std::shared_ptr<CholeskySolver> solver;
 };
 
