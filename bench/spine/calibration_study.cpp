@@ -11,6 +11,13 @@
 // L4-L5 nucleus pressure (Wilke 1999: 0.46 MPa) and the modal damping ratio (not a parameter here: it
 // does not move a frequency).
 //
+// --data stht: the second fit, of the tissue seat (SpineModelSpec::seat_contact = tissue) to the seated
+// STHT principal resonance, the ISO 5982:2001 mean of shared/reference/literature.md §1 (about 1.5 at
+// about 5 Hz; status U, the shape only). Parameters: the modal damping ratio (0.30-0.50,
+// solver/spine/data/damping.json) and the contact stiffness scale (0.472-1.690: Van Toen's 85.2-305 kN/m
+// subjects over the 180.5 kN/m of the data file). Misfit ln(f_peak/5)² + ln(S_peak/1.5)². Held out:
+// Table 5 and the L4-L5 pressure on the same tissue-seat model.
+//
 // A parameter set whose preloaded model is unstable (static preload or K_G buckling) is a real outcome,
 // not an error: it scores a fixed penalty above any stable set, and the fit moves away from it.
 #include <fmt/format.h>
@@ -156,6 +163,90 @@ void report_held_out(const AnatomyData& data, const std::string& mesh, const cha
              r.modes[3].frequency_hz, r.stht_peak, r.stht_peak_frequency_hz, l45);
 }
 
+constexpr double kIsoPeakHz = 5.0, kIsoPeak = 1.5;
+
+struct TissueFit {
+  std::string mesh;
+  int evaluations = 0;
+};
+
+seatpan::spine::EvaluationResult tissue_evaluation(const std::string& mesh, double zeta, double scale) {
+  seatpan::spine::SpineModelSpec spec;
+  spec.mesh = mesh;
+  spec.seat_contact = "tissue";
+  spec.contact_stiffness_scale = scale;
+  seatpan::spine::EvaluationOptions o;
+  o.damping_ratio = zeta;
+  return seatpan::spine::evaluate(seatpan::spine::build_spine_model(spec), o);
+}
+
+double stht_misfit(const seatpan::spine::EvaluationResult& r) {
+  return std::pow(std::log(r.stht_peak_frequency_hz / kIsoPeakHz), 2) +
+         std::pow(std::log(r.stht_peak / kIsoPeak), 2);
+}
+
+double tissue_objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* ctx) {
+  auto& fit = *static_cast<TissueFit*>(ctx);
+  ++fit.evaluations;
+  try {
+    const auto r = tissue_evaluation(fit.mesh, x[0], x[1]);
+    const double J = stht_misfit(r);
+    fmt::print(stderr,
+               "calibration: eval {:3d} zeta {:.4f} contact scale {:.4f}: STHT peak {:.4f} at {:.3f} Hz, "
+               "misfit {:.5f}\n",
+               fit.evaluations, x[0], x[1], r.stht_peak, r.stht_peak_frequency_hz, J);
+    return J;
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "calibration: eval {:3d} unstable ({})\n", fit.evaluations, e.what());
+    return kUnstablePenalty;
+  }
+}
+
+void print_tissue_row(const char* label, double zeta, double scale,
+                      const seatpan::spine::EvaluationResult& r) {
+  double l45 = 0.0;
+  for (const auto& d : r.discs)
+    if (d.level == "L4-L5") l45 = d.static_mpa;
+  fmt::print(
+      "| {} | {:.4f} | {:.4f} ({:.1f} kN/m) | {:.4f} at {:.3f} Hz | {:.5f} | {:.3f} | {:.3f} | {:.3f} | "
+      "{:.3f} | {:.4f} |\n",
+      label, zeta, scale, 180.5 * scale, r.stht_peak, r.stht_peak_frequency_hz, stht_misfit(r),
+      r.modes[0].frequency_hz, r.modes[1].frequency_hz, r.modes[2].frequency_hz, r.modes[3].frequency_hz,
+      l45);
+}
+
+int fit_tissue_stht(const std::string& mesh, const std::string& validate_mesh, const std::string& algorithm,
+                    int maxeval, double xtol) {
+  TissueFit fit{mesh, 0};
+  const double zeta0 = seatpan::spine::default_damping_ratio();
+  std::vector<double> x{zeta0, 1.0};
+  nlopt::opt opt(algorithm.c_str(), 2);
+  opt.set_lower_bounds({0.30, 85.2 / 180.5});
+  opt.set_upper_bounds({0.50, 305.0 / 180.5});
+  opt.set_min_objective(tissue_objective, &fit);
+  opt.set_maxeval(maxeval);
+  opt.set_xtol_rel(xtol);
+  double J = 0.0;
+  const nlopt::result res = opt.optimize(x, J);
+  fmt::print(
+      "NLopt {} on `{}`, tissue seat, fitted data: ISO 5982 mean STHT peak {} at {} Hz; {} evaluations, "
+      "result code {}\n\n",
+      algorithm, mesh, kIsoPeak, kIsoPeakHz, fit.evaluations, static_cast<int>(res));
+  fmt::print(
+      "| parameters | zeta (0.30-0.50) | contact scale (0.472-1.690) | STHT peak (fitted) | misfit | f1 | f2 "
+      "| f3 | "
+      "f4 (Hz, held out) | L4-L5 static (MPa, held out) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  print_tissue_row("data files", zeta0, 1.0, tissue_evaluation(mesh, zeta0, 1.0));
+  print_tissue_row("fitted", x[0], x[1], tissue_evaluation(mesh, x[0], x[1]));
+  if (!validate_mesh.empty() && validate_mesh != mesh) {
+    print_tissue_row(("data files, " + validate_mesh).c_str(), zeta0, 1.0,
+                     tissue_evaluation(validate_mesh, zeta0, 1.0));
+    print_tissue_row(("fitted, " + validate_mesh).c_str(), x[0], x[1],
+                     tissue_evaluation(validate_mesh, x[0], x[1]));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,9 +268,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"thoracic", "lumbar", "cervical", "follower"}));
   app.add_flag("--with-pressure", with_pressure,
                "fit the L4-L5 static pressure (Wilke 1999) too; it is then no longer held out");
+  std::string data = "table5";
+  app.add_option("--data", data, "fitted data: table5 (rigid seat) or stht (tissue seat)")
+      ->check(CLI::IsMember({"table5", "stht"}));
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (data == "stht") return fit_tissue_stht(mesh, validate_mesh, algorithm, maxeval, xtol);
     Fit fit{seatpan::spine::default_anatomy(), {}, {}, with_pressure, 0};
     fit.spec.mesh = mesh;
     const std::vector<double> x0 = current(fit.base);
