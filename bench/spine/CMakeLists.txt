@@ -6,4 +6,4 @@ add_executable(validation_study validation_study.cpp)
 target_link_libraries(validation_study PRIVATE seatpan_spine)
 # The calibration of docs/validation.md §8: NLopt fit of the stabilisation parameters to Table 5.
 add_executable(calibration_study calibration_study.cpp)
-target_link_libraries(calibration_study PRIVATE seatpan_spine NLopt::nlopt CLI11::CLI11)
+target_link_libraries(calibration_study PRIVATE seatpan_spine seatpan_optimizer CLI11::CLI11)
