@@ -111,10 +111,21 @@ double table5_misfit(const Measured& m, bool with_pressure) {
   return s;
 }
 
-void print_held_out(const AnatomyData& data, const std::string& mesh, const char* label) {
+// The full evaluation of one parameter set: the fitted quantities and the held-out ones from one run.
+seatpan::spine::EvaluationResult full_evaluation(const AnatomyData& data, const std::string& mesh) {
   seatpan::spine::SpineModelSpec spec;
   spec.mesh = mesh;
-  const auto r = seatpan::spine::evaluate(seatpan::spine::build_spine_model(spec, data), {});
+  return seatpan::spine::evaluate(seatpan::spine::build_spine_model(spec, data), {});
+}
+
+Measured fitted_quantities(const seatpan::spine::EvaluationResult& r) {
+  Measured m;
+  for (std::size_t i = 0; i < 4; ++i) m.f.push_back(r.modes[i].frequency_hz);
+  m.l45_mpa = l45_static(r);
+  return m;
+}
+
+void print_held_out(const seatpan::spine::EvaluationResult& r, const std::string& mesh, const char* label) {
   fmt::print("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.4f} at {:.2f} Hz | {:.4f} |\n", label, mesh,
              r.modes[0].frequency_hz, r.modes[1].frequency_hz, r.modes[2].frequency_hz,
              r.modes[3].frequency_hz, r.stht_peak, r.stht_peak_frequency_hz, l45_static(r));
@@ -150,7 +161,9 @@ int fit_table5(const std::string& mesh, const std::string& validate_mesh,
       },
       options, log);
   const AnatomyData fitted = with(r.x);
-  const Measured m0 = measure(base, mesh, with_pressure), m1 = measure(fitted, mesh, with_pressure);
+  // One full evaluation each gives the mode table, the misfits and the held-out rows.
+  const auto e0 = full_evaluation(base, mesh), e1 = full_evaluation(fitted, mesh);
+  const Measured m0 = fitted_quantities(e0), m1 = fitted_quantities(e1);
 
   fmt::print(
       "NLopt {} on `{}`, fitted data: Table 5 literature{}; {} evaluations, {}, misfit {:.5f} -> {:.5f}\n\n",
@@ -178,11 +191,11 @@ int fit_table5(const std::string& mesh, const std::string& validate_mesh,
   fmt::print(
       "| parameters | mesh | f1 | f2 | f3 | f4 | STHT peak | L4-L5 static (MPa) |\n"
       "|---|---|---|---|---|---|---|---|\n");
-  print_held_out(base, mesh, "data file");
-  print_held_out(fitted, mesh, "fitted");
+  print_held_out(e0, mesh, "data file");
+  print_held_out(e1, mesh, "fitted");
   if (!validate_mesh.empty() && validate_mesh != mesh) {
-    print_held_out(base, validate_mesh, "data file");
-    print_held_out(fitted, validate_mesh, "fitted");
+    print_held_out(full_evaluation(base, validate_mesh), validate_mesh, "data file");
+    print_held_out(full_evaluation(fitted, validate_mesh), validate_mesh, "fitted");
   }
   return 0;
 }

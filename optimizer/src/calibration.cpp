@@ -88,9 +88,11 @@ CalibrationResult calibrate(const std::vector<CalibrationParameter>& parameters,
   CalibrationResult r;
   r.x = it->x;
   r.misfit = it->misfit;
-  for (std::size_t i = 0; i < parameters.size(); ++i)
-    r.at_bound.push_back(r.x[i] <= parameters[i].lower + 1e-9 * (parameters[i].upper - parameters[i].lower) ||
-                         r.x[i] >= parameters[i].upper - 1e-9 * (parameters[i].upper - parameters[i].lower));
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const auto& p = parameters[i];
+    const double near = 1e-9 * (p.upper - p.lower);
+    r.at_bound.push_back(r.x[i] <= p.lower + near || r.x[i] >= p.upper - near);
+  }
   r.stop_reason = nlopt_result_name(static_cast<int>(code));
   r.evaluations = std::move(context.evaluations);
   return r;
