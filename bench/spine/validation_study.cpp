@@ -2,13 +2,14 @@
 // fe|lumped7|kim4] [--seat-contact rigid|tissue] [--contact-scale X] [--viscera rigid|column]: prints, as
 // Markdown rows for docs/validation.md, the first four frequencies, the mode with the largest vertical
 // effective mass, the STHT peak, the L4-L5 static nucleus pressure, the maximum disc pressure and the modes
-// with a vertical effective mass above 5 kg at each seat-pan angle.
+// with a vertical effective mass above 5 kg at each seat-pan angle, and the vertical driving-point apparent
+// mass: static (f -> 0), at 0.5 Hz, its peak, peak over static and the peak frequency.
 // --no-geometric-stiffness: modes and STHT without K_G of the preload (EvaluationOptions).
 // --seat-contact: SpineModelSpec::seat_contact of the FE spine (default rigid); --contact-scale: its
 // contact_stiffness_scale (tissue only; e.g. 0.472 and 1.690 for Van Toen's 85.2 and 305 kN/m).
 // --viscera: SpineModelSpec::viscera (default rigid; column: the viscera on a spring column).
 // --modes N, --fmax F: EvaluationOptions::modes and fmax_hz (default 10, 20 Hz). --details: after each row,
-// every mode (f, m_x, m_z) and the STHT curve, as comment lines starting with '#'.
+// every mode (f, m_x, m_z) and the STHT and apparent-mass curves, as comment lines starting with '#'.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
         "STHT "
         "peak | at (Hz) | STHT(0.5 Hz) | L4-L5 static (MPa) | max disc pressure (MPa) | at disc | time (s) "
         "| modes with m_z > 5 kg: f (m_z) "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| static mass (kg) | M_app(0.5 Hz) (kg) | M_app peak (kg) | peak / static | at (Hz) "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (double a = from; a <= to + 1e-9; a += step) {
       seatpan::spine::SpineModel model;
       if (model_name == "fe") {
@@ -107,15 +109,20 @@ int main(int argc, char** argv) {
       fmt::print(
           "| {:.1f} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} | {:.3f}, "
           "{:.2f} | "
-          "{:.4f} | {:.3f} | {:.4f} | {:.4f} | {:.4f} | {} | {:.2f} | {} |\n",
+          "{:.4f} | {:.3f} | {:.4f} | {:.4f} | {:.4f} | {} | {:.2f} | {} | {:.2f} | {:.2f} | {:.2f} | {:.3f} "
+          "| "
+          "{:.2f} |\n",
           a, r.dofs, f(0), f(1), f(2), f(3), mz(0), mz(1), mz(2), mz(3), main_f, main_mz, r.stht_peak,
-          r.stht_peak_frequency_hz, r.stht.front(), l45, pmax, at, r.elapsed_s, vertical);
+          r.stht_peak_frequency_hz, r.stht.front(), l45, pmax, at, r.elapsed_s, vertical, r.static_mass_kg,
+          r.apparent_mass_kg.front(), r.apparent_mass_peak_kg, r.apparent_mass_peak_kg / r.static_mass_kg,
+          r.apparent_mass_peak_frequency_hz);
       if (details) {
         for (std::size_t k = 0; k < r.modes.size(); ++k)
           fmt::print("# mode {:2d}: {:8.3f} Hz  m_x {:6.2f} kg  m_z {:6.2f} kg\n", k + 1,
                      r.modes[k].frequency_hz, r.modes[k].effective_mass_x_kg, r.modes[k].effective_mass_z_kg);
         for (std::size_t k = 0; k < r.frequency_hz.size(); ++k)
-          fmt::print("# stht {:8.3f} Hz  {:.4f}\n", r.frequency_hz[k], r.stht[k]);
+          fmt::print("# stht {:8.3f} Hz  {:.4f}  apparent mass {:.3f} kg  {:.1f} deg\n", r.frequency_hz[k],
+                     r.stht[k], r.apparent_mass_kg[k], r.apparent_mass_phase_deg[k]);
       }
       std::fflush(stdout);
     }

@@ -44,6 +44,24 @@ check_json "optimize lumped7" '.optimal_angle_deg >= 0 and (.evaluations | lengt
 check_json "modes kim4" '(.frequencies_hz | length) == 4 and .dofs == 4' "$seatpan" modes --model kim4 --count 4 --json
 check_json "stht lumped7" '(.stht | length) >= 200 and (.frequency_hz | length) == (.stht | length) and .peak.stht > 1' \
   "$seatpan" stht --model lumped7 --json
+# The apparent mass on the same grid: the tables' 79.994 kg at f -> 0, a peak above it inside the band.
+check_json "stht lumped7 apparent mass" '(.apparent_mass_kg | length) == (.frequency_hz | length) and
+  (.apparent_mass_phase_deg | length) == (.frequency_hz | length) and ((.static_mass_kg - 79.994) | length) < 1e-6 and
+  .apparent_mass_peak.kg > .static_mass_kg and .apparent_mass_peak.frequency_hz >= .frequency_hz[0] and
+  .apparent_mass_peak.frequency_hz <= .frequency_hz[-1] and (.apparent_mass_kg | max) <= .apparent_mass_peak.kg' \
+  "$seatpan" stht --model lumped7 --json
+check_csv_header() {  # name, expected first line, command...
+  local name="$1" header="$2"
+  shift 2
+  if [[ "$("$@" 2>/dev/null | head -1)" == "$header" ]]; then
+    pass=$((pass + 1))
+  else
+    echo "FAIL $name: first line is not '$header'"
+    fail=$((fail + 1))
+  fi
+}
+check_csv_header "stht csv columns" "frequency_hz,stht,phase_deg,apparent_mass_kg,apparent_mass_phase_deg" \
+  "$seatpan" stht --model kim4 --csv
 check_json "modes fe coarse" '(.frequencies_hz | length) == 6 and .dofs > 1000 and .dofs < 20000 and .frequencies_hz[0] > 0' \
   "$seatpan" modes --mesh coarse --count 6 --json
 check_json "pressure fe coarse" '(.discs | length) == 23 and (.discs | map(select(.level == "L4-L5")) | length) == 1' \

@@ -52,6 +52,31 @@ TEST_P(SdofPeak, ModalSuperpositionWithModalDampingFindsTheExactPeak) {
   }
 }
 
+// The apparent mass of a base-excited SDOF is m T(f) (sdof.hpp: the seat force m a_mass over a_seat), so
+// its curve is m times the STHT and its peak is m times the exact STHT peak, at the same frequency.
+// Reference: the closed form; 1e-9 on the curve (modulus and phase), 1e-6 on the zoomed peak (as above).
+// Both harmonic paths: direct with the dashpot, modal with modal damping ζ on the undamped oscillator.
+TEST_P(SdofPeak, ApparentMassIsTheMassTimesTheTransmissibility) {
+  const double zeta = GetParam();
+  for (const bool modal : {false, true}) {
+    const auto model = spine::build_reference_model(test::sdof_system(m, k, modal ? 0.0 : critical(zeta)));
+    spine::EvaluationOptions o;
+    if (modal) o.damping_ratio = zeta;
+    const auto r = spine::evaluate(model, o);
+    EXPECT_EQ(r.harmonic_method, modal ? "modal" : "direct");
+    EXPECT_NEAR(r.static_mass_kg, m, 1e-12 * m);
+    ASSERT_EQ(r.apparent_mass_kg.size(), r.frequency_hz.size());
+    for (std::size_t i = 0; i < r.frequency_hz.size(); ++i) {
+      const auto ref = m * test::sdof_transmissibility(m, k, critical(zeta), r.frequency_hz[i]);
+      EXPECT_NEAR(r.apparent_mass_kg[i], std::abs(ref), 1e-9 * std::abs(ref));
+      EXPECT_NEAR(r.apparent_mass_phase_deg[i], std::arg(ref) * 180.0 / std::numbers::pi, 1e-7);
+    }
+    const auto peak = test::sdof_peak(m, k, zeta);
+    EXPECT_NEAR(r.apparent_mass_peak_kg, m * peak.value, 1e-6 * m * peak.value);
+    EXPECT_NEAR(r.apparent_mass_peak_frequency_hz, peak.frequency_hz, 1e-6 * peak.frequency_hz);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(evaluation, SdofPeak, ::testing::Values(0.05, 0.2, 0.4));
 
 // Low frequency: the body moves with the seat. At 0.5 Hz, r = 0.0994: |T| = 1 + O(r^2) (exact value from

@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/evaluation.hpp"
+#include "seatpan/spine/mesh_measures.hpp"
 #include "seatpan/spine/spine_model.hpp"
 
 namespace seatpan {
@@ -101,6 +104,47 @@ TEST(evaluation, CoarseSpineOutputsAreFiniteAndNucleiAreCompressed) {
   double mz = 0.0;
   for (const auto& m : r.modes) mz += m.effective_mass_z_kg;
   EXPECT_LE(mz, coarse_spine().masses.total_kg * 1.001);
+}
+
+// Driving-point apparent mass, rigid seat. (1) Its f -> 0 limit is every mass the seat carries: the head
+// and upper-body point masses plus all the tissue from the paper's densities, including the sacrum
+// elements that lie wholly on the fixed base (MassSummary::total_kg, 39.75 kg, leaves those out: it is
+// the mass that vibrates). Reference: the model's own mass data, independent of the element mass
+// matrices (tissue_mass_kg integrates ρ over element measures); 1e-7 relative: a warped Membrane4's
+// mass matrix integrates over its projection on the mean plane, element_measure over the true surface
+// (2.8e-8 of the mass on the coarse spine, 1 mg; the sacrum on the base is 70 g).
+// (2) At fmin = 0.5 Hz it departs from that by the modes' dynamic response only: mode j (vertical
+// effective mass m_j, r = f/f_j, modal damping ζ) adds m_j r² / (1 - r² + 2iζr), and the modes above the
+// tenth (r <= f/f_10) at most (m_s - Σ m_j) r² / (1 - r²). The bound is evaluated from the run's own
+// modal table, times 1.01 for the grams of tissue straddling the base, whose inertia coupling the
+// effective masses (φᵀ M r) do not carry. A static mass of the free dofs only, or a wrong sign of the
+// dynamic part, fails it. (3) The peak lies above the static mass (some mode amplifies).
+TEST(evaluation, CoarseSpineApparentMassStartsAtTheSupportedMass) {
+  const auto& model = coarse_spine();
+  const auto& r = coarse_result();
+  const double m_s =
+      model.masses.head_kg + model.masses.upper_body_kg + spine::tissue_mass_kg(model.model.mesh);
+  EXPECT_NEAR(r.static_mass_kg, m_s, 1e-7 * m_s);
+  EXPECT_GT(r.static_mass_kg, model.masses.total_kg);  // + the sacrum, on the base
+  EXPECT_LT(r.static_mass_kg, model.masses.total_kg + 0.2);
+  ASSERT_EQ(r.apparent_mass_kg.size(), r.frequency_hz.size());
+  const double f = r.frequency_hz.front();
+  double bound = 0.0, kept = 0.0;
+  for (const auto& md : r.modes) {
+    const double r2 = (f / md.frequency_hz) * (f / md.frequency_hz);
+    bound += md.effective_mass_z_kg * r2 /
+             std::abs(std::complex<double>(1.0 - r2, 2.0 * r.damping_ratio * std::sqrt(r2)));
+    kept += md.effective_mass_z_kg;
+  }
+  const double r2 = (f / r.modes.back().frequency_hz) * (f / r.modes.back().frequency_hz);
+  bound = 1.01 * (bound + (m_s - kept) * r2 / (1.0 - r2));
+  EXPECT_LT(bound, 0.05 * m_s);  // the check is a sharp one
+  EXPECT_NEAR(r.apparent_mass_kg.front(), r.static_mass_kg, bound);
+  EXPECT_NEAR(r.apparent_mass_phase_deg.front(), 0.0, std::asin(bound / m_s) * 180.0 / std::numbers::pi);
+  EXPECT_GT(r.apparent_mass_peak_kg, r.static_mass_kg);
+  EXPECT_GE(r.apparent_mass_peak_frequency_hz, r.frequency_hz.front());
+  EXPECT_LE(r.apparent_mass_peak_frequency_hz, r.frequency_hz.back());
+  for (const double a : r.apparent_mass_kg) EXPECT_LE(a, r.apparent_mass_peak_kg * (1.0 + 1e-12));
 }
 
 // modes() gives the same prestressed frequencies as the full evaluation.

@@ -1,6 +1,7 @@
 // lumped.*: the seed paper's reference models (Tables 1 and 2) through the FE engine vs their closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
@@ -85,7 +86,58 @@ TEST_P(LumpedEngine, SthtMatchesClosedForm) {
   EXPECT_NEAR(mz, model.masses.total_kg, 1e-6 * model.masses.total_kg);
 }
 
+// The engine's apparent mass (base reaction from the momentum balance r_allᵀ M_all ü_abs, direct solve)
+// against lumped_apparent_mass (the seat links' force in the dense absolute-coordinate solve), on the
+// evaluation's grid; 1e-8 relative, modulus and phase, as for the STHT. The static mass is the tables'
+// total, and the peak is the maximum of the closed form (checked on a 1e-3 Hz scan around it: 1e-6).
+TEST_P(LumpedEngine, ApparentMassMatchesClosedForm) {
+  const auto model = build_reference_model(GetParam());
+  const auto system = lumped_system(GetParam());
+  spine::EvaluationOptions o;
+  o.points = 120;
+  o.fmin_hz = 0.1;
+  o.fmax_hz = 25.0;
+  const auto r = spine::evaluate(model, o);
+  ASSERT_EQ(r.apparent_mass_kg.size(), r.frequency_hz.size());
+  ASSERT_EQ(r.apparent_mass_phase_deg.size(), r.frequency_hz.size());
+  for (std::size_t i = 0; i < r.frequency_hz.size(); ++i) {
+    const auto ref = spine::lumped_apparent_mass(system, r.frequency_hz[i]);
+    EXPECT_NEAR(r.apparent_mass_kg[i], std::abs(ref), 1e-8 * std::abs(ref))
+        << GetParam() << " at " << r.frequency_hz[i];
+    const double dphase =
+        std::remainder(r.apparent_mass_phase_deg[i] - std::arg(ref) * 180.0 / std::numbers::pi, 360.0);
+    EXPECT_NEAR(dphase, 0.0, 1e-8 * 180.0 / std::numbers::pi) << GetParam() << " at " << r.frequency_hz[i];
+  }
+  EXPECT_NEAR(r.static_mass_kg, model.masses.total_kg, 1e-9 * model.masses.total_kg);
+  double best = 0.0;
+  for (double f = r.apparent_mass_peak_frequency_hz - 0.05; f <= r.apparent_mass_peak_frequency_hz + 0.05;
+       f += 1e-3)
+    best = std::max(best, std::abs(spine::lumped_apparent_mass(system, f)));
+  EXPECT_GE(r.apparent_mass_peak_kg, best * (1.0 - 1e-6));
+  EXPECT_NEAR(r.apparent_mass_peak_kg,
+              std::abs(spine::lumped_apparent_mass(system, r.apparent_mass_peak_frequency_hz)),
+              1e-8 * r.apparent_mass_peak_kg);
+}
+
 INSTANTIATE_TEST_SUITE_P(lumped, LumpedEngine, ::testing::Values("lumped7", "kim4"));
+
+// The seat-link closed form of one mass is m (k + iwc)/(k - m w^2 + iwc) = m T (textbook); 1e-12.
+TEST(lumped, ClosedFormApparentMassOfOneMassIsTheTextbookOne) {
+  const auto s = test::sdof_system(40.0, 4.0e4, 600.0);
+  for (double f = 0.25; f <= 25.0; f += 0.25) {
+    const auto expected = 40.0 * test::sdof_transmissibility(40.0, 4.0e4, 600.0, f);
+    EXPECT_LT(std::abs(spine::lumped_apparent_mass(s, f) - expected), 1e-12 * std::abs(expected)) << f;
+  }
+  // Low frequency: the whole chain moves with the seat, M_app -> total mass, phase -> 0.
+  for (const auto& name : spine::reference_model_names()) {
+    const auto sys = lumped_system(name);
+    double total = 0.0;
+    for (const double kg : sys.masses_kg) total += kg;
+    const auto a = spine::lumped_apparent_mass(sys, 1e-3);
+    EXPECT_NEAR(std::abs(a), total, 1e-4 * total) << name;
+    EXPECT_NEAR(std::arg(a), 0.0, 1e-3) << name;
+  }
+}
 
 }  // namespace
 }  // namespace seatpan

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -172,6 +173,25 @@ TEST(SeatContact, TissuePipelineIsStableAtThePanLimits) {
     for (const auto& md : r.modes)
       if (md.frequency_hz < 14.0) mz = std::max(mz, md.effective_mass_z_kg);
     EXPECT_GT(mz, 13.5) << angle;
+    // Apparent mass: at f -> 0 the seat carries everything, 48.18 kg for m50 (MassSummary::total_kg: the
+    // seat nodes carry no mass, so nothing is left out; 1e-7 as in evaluation.CoarseSpineApparentMassStarts-
+    // AtTheSupportedMass: warped membranes' projected vs true area). At 0.5 Hz the modes add their
+    // dynamic response, bounded from the run's own modal table as in
+    // evaluation.CoarseSpineApparentMassStartsAtTheSupportedMass (here the 0.7 Hz sway mode dominates it).
+    EXPECT_NEAR(r.static_mass_kg, tissue(angle).masses.total_kg, 1e-7 * r.static_mass_kg) << angle;
+    const double f = r.frequency_hz.front();
+    double bound = 0.0, kept = 0.0;
+    for (const auto& md : r.modes) {
+      const double r2 = (f / md.frequency_hz) * (f / md.frequency_hz);
+      bound += md.effective_mass_z_kg * r2 /
+               std::abs(std::complex<double>(1.0 - r2, 2.0 * r.damping_ratio * std::sqrt(r2)));
+      kept += md.effective_mass_z_kg;
+    }
+    const double r2 = (f / r.modes.back().frequency_hz) * (f / r.modes.back().frequency_hz);
+    bound = 1.01 * (bound + (r.static_mass_kg - kept) * r2 / (1.0 - r2));
+    EXPECT_LT(bound, 0.1 * r.static_mass_kg) << angle;
+    EXPECT_NEAR(r.apparent_mass_kg.front(), r.static_mass_kg, bound) << angle;
+    EXPECT_GT(r.apparent_mass_peak_kg, r.static_mass_kg) << angle;
   }
 }
 

@@ -52,6 +52,7 @@ bool has_dashpots(const fe::System& s) {
 struct Sample {
   double f = 0.0;
   std::complex<double> t;            // a_head,z / a_seat,z
+  std::complex<double> mass;         // apparent mass F_seat,z / a_seat,z, kg
   std::vector<double> pressure_amp;  // dynamic nucleus pressure amplitude per disc, MPa
 };
 
@@ -64,14 +65,17 @@ class HarmonicRunner {
     if (!direct_) modal_.emplace(analysis_.prepare_modal(pm_.modal, base_));
   }
 
-  std::vector<Sample> run(const std::vector<double>& f) const {
+  // supported_mass_kg: where to put the f -> 0 limit of the apparent mass (fe::HarmonicResult).
+  std::vector<Sample> run(const std::vector<double>& f, double* supported_mass_kg = nullptr) const {
     auto o = base_;
     o.frequencies_hz = f;
     const auto r = direct_ ? analysis_.solve_direct(o, pm_.prestress()) : modal_->solve(f);
+    if (supported_mass_kg) *supported_mass_kg = r.supported_mass / fe::units::kg;
     std::vector<Sample> out(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
       out[i].f = f[i];
       out[i].t = r.node_acceleration.at(0).at(i)(2) / base_.base_acceleration;
+      out[i].mass = r.base_reaction.at(i) / base_.base_acceleration / fe::units::kg;
       for (const auto& p : r.set_pressure) out[i].pressure_amp.push_back(std::abs(p.at(i)));
     }
     return out;
@@ -85,10 +89,13 @@ class HarmonicRunner {
   bool direct_;
 };
 
-std::size_t argmax(const std::vector<Sample>& s) {
+// What a peak search maximises: the STHT modulus or the apparent-mass modulus.
+using Response = std::complex<double> Sample::*;
+
+std::size_t argmax(const std::vector<Sample>& s, Response x = &Sample::t) {
   return static_cast<std::size_t>(
       std::max_element(s.begin(), s.end(),
-                       [](const auto& a, const auto& b) { return std::abs(a.t) < std::abs(b.t); }) -
+                       [x](const auto& a, const auto& b) { return std::abs(a.*x) < std::abs(b.*x); }) -
       s.begin());
 }
 
@@ -96,9 +103,10 @@ std::size_t argmax(const std::vector<Sample>& s) {
 // so the current best, at the centre, is not sampled twice) and keeps the neighbours of the best one,
 // shrinking the bracket by 4.5x. After 8 rounds the peak frequency is known to ~1e-5 of the local grid
 // spacing, and the peak value (flat there) far better than 1e-6.
-void refine_peak(const HarmonicRunner& h, std::vector<Sample>& s, double fmin, double fmax) {
+void refine_peak(const HarmonicRunner& h, std::vector<Sample>& s, double fmin, double fmax,
+                 Response x = &Sample::t) {
   constexpr int rounds = 8, inner = 8;
-  std::size_t k = argmax(s);
+  std::size_t k = argmax(s, x);
   double lo = k > 0 ? s[k - 1].f : fmin, hi = k + 1 < s.size() ? s[k + 1].f : fmax;
   for (int r = 0; r < rounds && hi - lo > 1e-12 * hi; ++r) {
     std::vector<double> f;
@@ -109,17 +117,17 @@ void refine_peak(const HarmonicRunner& h, std::vector<Sample>& s, double fmin, d
     s.erase(std::unique(s.begin(), s.end(),
                         [](const auto& a, const auto& b) { return b.f - a.f <= 1e-13 * b.f; }),
             s.end());
-    k = argmax(s);
+    k = argmax(s, x);
     lo = k > 0 ? s[k - 1].f : fmin;
     hi = k + 1 < s.size() ? s[k + 1].f : fmax;
   }
 }
 
 // Phase in degrees, unwrapped along frequency so that a curve passing -180 deg stays continuous.
-std::vector<double> unwrapped_phase(const std::vector<Sample>& s) {
+std::vector<double> unwrapped_phase(const std::vector<Sample>& s, Response x = &Sample::t) {
   std::vector<double> p;
-  for (const auto& x : s) {
-    double d = std::arg(x.t) * 180.0 / std::numbers::pi;
+  for (const auto& sample : s) {
+    double d = std::arg(sample.*x) * 180.0 / std::numbers::pi;
     if (!p.empty()) d -= 360.0 * std::round((d - p.back()) / 360.0);
     p.push_back(d);
   }
@@ -173,6 +181,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   // are not, and are reported for this amplitude.
   ho.base_acceleration = std::sqrt(2.0) * options.rms_g * fe::units::gravity;
   ho.nodes = {model.head_node};
+  ho.base_reaction = true;  // the apparent mass: one more output row, no extra solve
   for (const auto& d : model.discs) ho.element_sets.push_back(d.nucleus_set);
   std::vector<double> zeta_per_mode;
   if (direct) {
@@ -197,8 +206,12 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   res.timing.harmonic_setup_s = seconds_since(t1);
   t1 = std::chrono::steady_clock::now();
   auto samples = runner.run(frequency_grid(options.fmin_hz, options.fmax_hz, options.points,
-                                           pm.modal.frequencies_hz, zeta_per_mode));
+                                           pm.modal.frequencies_hz, zeta_per_mode),
+                            &res.static_mass_kg);
+  // The apparent-mass peak is zoomed into on a copy, so that the curves keep the STHT's grid.
+  auto mass_samples = samples;
   refine_peak(runner, samples, options.fmin_hz, options.fmax_hz);
+  refine_peak(runner, mass_samples, options.fmin_hz, options.fmax_hz, &Sample::mass);
   res.timing.harmonic_s = seconds_since(t1);
 
   const auto phase = unwrapped_phase(samples);
@@ -212,6 +225,16 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   const auto k = argmax(samples);
   res.stht_peak = res.stht[k];
   res.stht_peak_frequency_hz = res.frequency_hz[k];
+
+  const auto mass_phase = unwrapped_phase(samples, &Sample::mass);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    res.apparent_mass_kg.push_back(std::abs(samples[i].mass));
+    require_finite(res.apparent_mass_kg.back(), fmt::format("apparent mass at {:.6g} Hz", samples[i].f));
+    res.apparent_mass_phase_deg.push_back(mass_phase[i]);
+  }
+  const auto& mass_peak = mass_samples[argmax(mass_samples, &Sample::mass)];
+  res.apparent_mass_peak_kg = std::abs(mass_peak.mass);
+  res.apparent_mass_peak_frequency_hz = mass_peak.f;
 
   t1 = std::chrono::steady_clock::now();
   for (std::size_t d = 0; d < model.discs.size(); ++d) {

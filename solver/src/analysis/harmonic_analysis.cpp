@@ -49,9 +49,43 @@ void validate(const HarmonicOptions& o) {
   validate_setup(o);
 }
 
-// Rows of O: the translations of every requested node, then every node-set average, as a linear map
-// of the independent dofs (through T), so outputs cost one small product per frequency.
-SparseMatrix output_operator(const System& system, const HarmonicOptions& o) {
+// The inertia of the base excitation, from one pass over the mass elements: the load row
+// b = Tᵀ M_all r_all (System::base_inertia) and the mass r_allᵀ M_all r_all of everything that moves with
+// a rigid translation d, fixed and slave dofs included (r_all: translation d of every node, rotations 0).
+struct BaseInertia {
+  Eigen::VectorXd load;
+  double supported_mass = 0.0;
+};
+
+BaseInertia base_inertia(const System& system, const Vec3& d) {
+  const Eigen::VectorXd f_all = system.assembler().mass_times_translation(d, system.mass_kind());
+  BaseInertia b{system.assembler().reduce(f_all), 0.0};
+  const DofMap& dofs = system.dofs();
+  for (std::size_t n = 0; n < dofs.node_count(); ++n)
+    b.supported_mass += d.dot(Vec3(f_all.segment<3>(dofs.dof(static_cast<std::int32_t>(n), 0))));
+  return b;
+}
+
+// Total base reaction along d (HarmonicOptions::base_reaction). The dynamic forces on the body are the
+// reactions at the fixed dofs and the forces of elements grounded on the base (SpringGround,
+// DashpotGround, and the modal or Rayleigh damping, which this relative formulation also applies to
+// u_rel, i.e. against the base). Every other element is invariant under a rigid translation (K_int r_all
+// = 0, also K_G: it depends on displacement gradients only), and the rigid-coupling forces do no work
+// on r_all, which satisfies the couplings. Projecting Newton's law M_all ü_abs = Σ forces on r_all
+// therefore leaves only the base forces (global equilibrium, or the rate of change of the body's
+// momentum along d):
+//     F = r_allᵀ M_all ü_abs,   ü_abs = T q̈ + r_all a_g   (fixed dofs and slaves of fixed masters: T row 0)
+//       = (Tᵀ M_all r_all)ᵀ q̈ + (r_allᵀ M_all r_all) a_g = bᵀ q̈ + m_s a_g,   q̈ = -ω² q.
+// m_s a_g is the force that accelerates the masses on the base (point masses on fixed nodes or on slaves
+// of a fixed reference node, the fixed nodes' share of every consistent mass matrix); bᵀ q̈ is linear in
+// q, so it is one more row of the output operator. The row is b, not M r = Tᵀ M_all T r: a consistent
+// mass element with a node on the base couples that node's acceleration a_g to the free nodes, and the
+// fixed node's inertia responds to the free nodes' motion (b - M r ≠ 0 exactly there; test
+// BaseReaction.ConsistentMassOnTheBase).
+// Rows of O: the translations of every requested node, then every node-set average, then (base_reaction)
+// the row bᵀ, as a linear map of the independent dofs (through T), so outputs cost one small product per
+// frequency.
+SparseMatrix output_operator(const System& system, const HarmonicOptions& o, const BaseInertia& inertia) {
   const DofMap& dofs = system.dofs();
   const Constraints& c = system.constraints();
   std::vector<Eigen::Triplet<double>> t;
@@ -76,13 +110,19 @@ SparseMatrix output_operator(const System& system, const HarmonicOptions& o) {
     for (const auto node : nodes) add_node(node, 1.0 / static_cast<double>(nodes.size()));
     row += 3;
   }
+  if (o.base_reaction) {
+    for (Eigen::Index q = 0; q < inertia.load.size(); ++q)
+      if (inertia.load[q] != 0.0) t.emplace_back(row, q, inertia.load[q]);
+    row += 1;
+  }
   SparseMatrix O(row, static_cast<Eigen::Index>(system.size()));
   O.setFromTriplets(t.begin(), t.end());
   return O;
 }
 
-HarmonicResult make_result(const HarmonicOptions& o) {
+HarmonicResult make_result(const HarmonicOptions& o, double supported_mass) {
   HarmonicResult r;
+  if (o.base_reaction) r.supported_mass = supported_mass;
   r.frequencies_hz = o.frequencies_hz;
   r.node_acceleration.assign(o.nodes.size(), {});
   r.set_acceleration.assign(o.node_sets.size(), {});
@@ -91,15 +131,19 @@ HarmonicResult make_result(const HarmonicOptions& o) {
   return r;
 }
 
-// Absolute accelerations from the relative displacement at the output rows: -ω² u_rel + a_g d.
-void record_accelerations(HarmonicResult& r, const HarmonicOptions& o, const Eigen::VectorXcd& u_out,
-                          double omega) {
+// Absolute accelerations from the relative displacement at the output rows: -ω² u_rel + a_g d; the base
+// reaction from its row: -ω² bᵀ q + m_s a_g (output_operator).
+void record_outputs(HarmonicResult& r, const HarmonicOptions& o, const Eigen::VectorXcd& u_out,
+                    double omega) {
   const Eigen::Vector3cd base = (o.base_acceleration * o.direction).cast<Complex>();
   std::size_t k = 0;
   for (auto& series : r.node_acceleration)
     series.push_back(-omega * omega * u_out.segment<3>(3 * static_cast<Eigen::Index>(k++)) + base);
   for (auto& series : r.set_acceleration)
     series.push_back(-omega * omega * u_out.segment<3>(3 * static_cast<Eigen::Index>(k++)) + base);
+  if (o.base_reaction)
+    r.base_reaction.push_back(-omega * omega * u_out[u_out.size() - 1] +
+                              r.supported_mass * o.base_acceleration);
 }
 
 void record_stress(HarmonicResult& r, std::size_t j, const Voigtc& s) {
@@ -148,7 +192,9 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
   if (!modal.stiffness)
     throw std::invalid_argument("harmonic analysis: the modal result carries no stiffness");
 
-  const Eigen::VectorXd F = -o.base_acceleration * system.base_inertia(o.direction);
+  const BaseInertia inertia = base_inertia(system, o.direction);
+  supported_mass_ = inertia.supported_mass;
+  const Eigen::VectorXd F = -o.base_acceleration * inertia.load;
   lambda_ = modal.eigenvalues;
   const Eigen::VectorXd& lambda = lambda_;
   Fm_ = Phi.transpose() * F;
@@ -211,7 +257,7 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
     }
   }
 
-  const SparseMatrix O = output_operator(system, o);
+  const SparseMatrix O = output_operator(system, o, inertia);
   OPhi_ = O * Phi;
   Oresidual_ = O * residual;
   // Set stresses of every mode and of the residual (the last field), so each frequency is a small
@@ -236,7 +282,7 @@ HarmonicResult ModalHarmonicSolver::solve(const std::vector<double>& frequencies
   HarmonicOptions o = options_;
   o.frequencies_hz = frequencies_hz;
   const auto m = lambda_.size();
-  HarmonicResult r = make_result(o);
+  HarmonicResult r = make_result(o, supported_mass_);
   for (const double f : o.frequencies_hz) {
     const double w = 2.0 * std::numbers::pi * f;
     Eigen::MatrixXcd Z = Complex(0.0, w) * Cm_.cast<Complex>();
@@ -246,7 +292,7 @@ HarmonicResult ModalHarmonicSolver::solve(const std::vector<double>& frequencies
       throw SingularModelError("harmonic analysis: undamped resonance at " + std::to_string(f) +
                                " Hz (add modal, Rayleigh or dashpot damping)");
     }
-    record_accelerations(r, o, OPhi_.cast<Complex>() * eta + Oresidual_.cast<Complex>(), w);
+    record_outputs(r, o, OPhi_.cast<Complex>() * eta + Oresidual_.cast<Complex>(), w);
     for (std::size_t j = 0; j < o.element_sets.size(); ++j) {
       record_stress(r, j, mode_stress_[j].cast<Complex>() * eta + residual_stress_[j].cast<Complex>());
     }
@@ -269,14 +315,15 @@ HarmonicResult HarmonicAnalysis::solve_direct(const HarmonicOptions& o, const St
   if (K.nonZeros() != M.nonZeros() || (dashpots && Cd.nonZeros() != M.nonZeros())) {
     throw std::logic_error("harmonic analysis: K, M and C do not share one pattern");
   }
-  const Eigen::VectorXcd F = (-o.base_acceleration * system.base_inertia(o.direction)).cast<Complex>();
-  const SparseMatrix O = output_operator(system, o);
+  const BaseInertia inertia = base_inertia(system, o.direction);
+  const Eigen::VectorXcd F = (-o.base_acceleration * inertia.load).cast<Complex>();
+  const SparseMatrix O = output_operator(system, o, inertia);
 
   // Z = K + iω(C + αM + βK) - ω²M on the shared pattern.
   Eigen::SparseMatrix<Complex> Z = K.cast<Complex>();
   const auto nnz = K.nonZeros();
   ComplexLuSolver lu;
-  HarmonicResult r = make_result(o);
+  HarmonicResult r = make_result(o, inertia.supported_mass);
   for (const double f : o.frequencies_hz) {
     const double w = 2.0 * std::numbers::pi * f;
     for (Eigen::Index k = 0; k < nnz; ++k) {
@@ -286,7 +333,7 @@ HarmonicResult HarmonicAnalysis::solve_direct(const HarmonicOptions& o, const St
     }
     lu.factorize(Z, "harmonic analysis at " + std::to_string(f) + " Hz");
     const Eigen::VectorXcd q = lu.solve(F);
-    record_accelerations(r, o, O.cast<Complex>() * q, w);
+    record_outputs(r, o, O.cast<Complex>() * q, w);
     for (std::size_t j = 0; j < o.element_sets.size(); ++j)
       record_stress(r, j, set_stress(system, o.element_sets[j], q));
   }

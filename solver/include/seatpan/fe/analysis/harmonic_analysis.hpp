@@ -13,7 +13,8 @@
 //      Modal damping ratios do not exist in this form and are rejected (use α, β).
 // Outputs are requested up front (only they are computed per frequency): complex absolute
 // acceleration of nodes and node-set averages, complex set-averaged stress / hydrostatic pressure
-// (the dynamic part, linear in u).
+// (the dynamic part, linear in u), and the total base reaction along the excitation direction (the
+// driving-point force; over the base acceleration it is the apparent mass).
 #include <Eigen/Core>
 #include <complex>
 #include <memory>
@@ -42,6 +43,10 @@ struct HarmonicOptions {
   std::vector<std::int32_t> nodes{};        // absolute acceleration of these nodes
   std::vector<std::string> node_sets{};     // ... and of these node-set averages
   std::vector<std::string> element_sets{};  // set-averaged dynamic stress / pressure
+  // The force the moving base exerts on the body along `direction` (fixed-dof reactions plus the forces of
+  // the ground springs/dashpots and of the modal/Rayleigh damping, which act against the base in this
+  // relative formulation). One more output row: no extra solve.
+  bool base_reaction = false;
 };
 
 struct HarmonicResult {
@@ -52,6 +57,10 @@ struct HarmonicResult {
   // [output][frequency]: complex set-averaged dynamic stress (MPa) and hydrostatic pressure.
   std::vector<std::vector<Voigtc>> set_stress;
   std::vector<std::vector<std::complex<double>>> set_pressure;
+  // [frequency], HarmonicOptions::base_reaction only: complex base force along the direction, N. Over
+  // base_acceleration it is the driving-point apparent mass (t); it tends to supported_mass as f -> 0.
+  std::vector<std::complex<double>> base_reaction;
+  double supported_mass = 0.0;  // r_allᵀ M_all r_all (t): every mass, fixed and slave dofs included
 };
 
 // solve_modal in two steps: the frequency-independent set-up (modal loads and damping, the residual
@@ -69,6 +78,7 @@ class ModalHarmonicSolver {
   std::shared_ptr<const System> system_;
   HarmonicOptions options_;
   Eigen::VectorXd lambda_, Fm_, Oresidual_;
+  double supported_mass_ = 0.0;  // HarmonicResult::supported_mass (base_reaction only)
   Eigen::MatrixXd Cm_, OPhi_;
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> mode_stress_;
   std::vector<Voigt> residual_stress_;

@@ -66,6 +66,15 @@ struct EvaluationResult {
   int superposed_modes = 0;     // modes in the modal superposition (to mode_cutoff × fmax); 0 if direct
   std::vector<double> frequency_hz, stht, phase_deg;
   double stht_peak = 0.0, stht_peak_frequency_hz = 0.0;
+  // Vertical driving-point apparent mass M_app(f) = F_seat / a_seat on the same grid: the base reaction
+  // of the harmonic solve (fe::HarmonicOptions::base_reaction) over the seat acceleration. Modulus (kg)
+  // and phase (deg, unwrapped). The peak is zoomed into like the STHT's; its extra samples are not added
+  // to the curve, so the grid (and everything else) is what it was without this output.
+  std::vector<double> apparent_mass_kg, apparent_mass_phase_deg;
+  double apparent_mass_peak_kg = 0.0, apparent_mass_peak_frequency_hz = 0.0;
+  // Its f -> 0 limit, the static seated mass: every mass that the seat carries, including the masses
+  // fixed to the base (the sacrum tissue of the rigid seat), i.e. r_allᵀ M_all r_all along z.
+  double static_mass_kg = 0.0;
   std::vector<DiscPressure> discs;  // empty for the lumped models
   double elapsed_s = 0.0;
   EvaluationTiming timing;

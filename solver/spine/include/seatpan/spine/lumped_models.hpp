@@ -1,7 +1,7 @@
 #pragma once
 // The seed paper's two lumped reference models (Table 1: the 7-DOF lumped-parameter model of the Patil
 // family; Table 2: Kim, Kim & Yoon's 4-mass model), as data, as FE models built from the engine's springs,
-// dashpots and point masses, and with their closed-form seat-to-head transmissibility.
+// dashpots and point masses, and with their closed-form seat-to-head transmissibility and apparent mass.
 //
 // Both are one-dimensional (vertical) chains: a seat-pan angle has no meaning for them, and the
 // evaluation returns the same curve for every angle (docs/reference-models.md).
@@ -49,5 +49,9 @@ SpineModel build_reference_model(const std::string& name);
 // y e^{iwt}, (K + iwC - w^2 M) x = (k_g + iw c_g) y with the ground links on the right-hand side, solved
 // densely. Returns a_head / a_seat = x_head / y (complex; modulus = STHT, argument = phase).
 std::complex<double> lumped_transmissibility(const LumpedSystem& system, double frequency_hz);
+// Closed form of the vertical driving-point apparent mass, kg: the force the seat links transmit,
+// sum over the links to the seat of (k + iwc)(y - x), over the seat acceleration -w^2 y. At low frequency it
+// is the total mass; as a chain of masses on springs it peaks near the resonances that move the heavy masses.
+std::complex<double> lumped_apparent_mass(const LumpedSystem& system, double frequency_hz);
 
 }  // namespace seatpan::spine
