@@ -1,8 +1,10 @@
-// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only] [--static-only]: one
+// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only] [--static-only]
+// [--eigensolver block-lanczos|lanczos|both]: one
 // evaluation (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh
 // level (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same
 // prestressed stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and
 // prints the size of the factor it predicts (to see whether a level fits in memory before running it).
+// --eigensolver both runs the evaluation with each eigensolver of the modal step, side by side.
 // Figures only: never pass/fail on time.
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -33,7 +35,8 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
-void bench(const std::string& level, double angle, bool kg, bool analyse_only, bool static_only) {
+void bench(const std::string& level, double angle, bool kg, bool analyse_only, bool static_only,
+           seatpan::fe::Eigensolver eigensolver) {
   using clock = std::chrono::steady_clock;
   seatpan::spine::SpineModelSpec spec;
   spec.mesh = level;
@@ -78,6 +81,7 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   t0 = clock::now();
   seatpan::spine::EvaluationOptions options;
   options.geometric_stiffness = kg;
+  options.eigensolver = eigensolver;
   const auto r = seatpan::spine::evaluate(model, options);
   const double t_eval = seconds_since(t0);
 
@@ -104,10 +108,10 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   fmt::print(
       "         f1..f4 {:.3f} {:.3f} {:.3f} {:.3f} Hz  STHT peak {:.4f} at {:.3f} Hz  max disc pressure "
       "{:.4f} "
-      "MPa  ({} frequencies, {})\n",
+      "MPa  ({} frequencies, {}; eigensolver {})\n",
       r.modes.size() > 0 ? r.modes[0].frequency_hz : 0.0, r.modes.size() > 1 ? r.modes[1].frequency_hz : 0.0,
       r.modes.size() > 2 ? r.modes[2].frequency_hz : 0.0, r.modes.size() > 3 ? r.modes[3].frequency_hz : 0.0,
-      r.stht_peak, r.stht_peak_frequency_hz, pmax, r.frequency_hz.size(), r.harmonic_method);
+      r.stht_peak, r.stht_peak_frequency_hz, pmax, r.frequency_hz.size(), r.harmonic_method, r.eigensolver);
   const auto& tm = r.timing;
   fmt::print(
       "         steps: system {:.3f}  static {:.3f}  modal {:.3f}  harmonic set-up {:.3f}  harmonic {:.3f}  "
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
   double angle = 0.0;
   bool kg = true;
   bool analyse_only = false, static_only = false;
+  std::vector<seatpan::fe::Eigensolver> eigensolvers{seatpan::fe::Eigensolver::block_lanczos};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-geometric-stiffness") {
@@ -132,6 +137,19 @@ int main(int argc, char** argv) {
       analyse_only = true;
     } else if (a == "--static-only") {
       static_only = true;
+    } else if (a == "--eigensolver" && i + 1 < argc) {
+      const std::string e = argv[++i];
+      if (e == "block-lanczos") {
+        eigensolvers = {seatpan::fe::Eigensolver::block_lanczos};
+      } else if (e == "lanczos") {
+        eigensolvers = {seatpan::fe::Eigensolver::lanczos};
+      } else if (e == "both") {
+        eigensolvers = {seatpan::fe::Eigensolver::block_lanczos, seatpan::fe::Eigensolver::lanczos};
+      } else {
+        fmt::print(stderr,
+                   "bench_evaluation: --eigensolver must be block-lanczos, lanczos or both, not '{}'\n", e);
+        return 2;
+      }
     } else if (a == "--angle" && i + 1 < argc) {
       angle = std::atof(argv[++i]);
     } else {
@@ -143,7 +161,8 @@ int main(int argc, char** argv) {
   fmt::print("bench_evaluation: angle {} deg, K_G {}, OMP_NUM_THREADS={}\n", angle, kg ? "on" : "off",
              threads ? threads : "(unset)");
   try {
-    for (const auto& l : levels) bench(l, angle, kg, analyse_only, static_only);
+    for (const auto& l : levels)
+      for (const auto e : eigensolvers) bench(l, angle, kg, analyse_only, static_only, e);
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_evaluation: {}\n", e.what());
     return 1;

@@ -148,6 +148,28 @@ TEST(evaluation, CoarseSpineApparentMassStartsAtTheSupportedMass) {
 }
 
 // modes() gives the same prestressed frequencies as the full evaluation.
+// The modal step's two eigensolvers on the prestressed coarse spine: block Lanczos (the default) and
+// Spectra's single-vector Lanczos give the same frequencies (1e-9), the same superposition and the same
+// STHT peak and pressures (1e-8), and no fallback happened.
+TEST(evaluation, CoarseSpineBlockLanczosAgreesWithSpectra) {
+  const auto& r = coarse_result();
+  spine::EvaluationOptions o;
+  o.eigensolver = fe::Eigensolver::lanczos;
+  const auto single = spine::evaluate(coarse_spine(), o);
+  EXPECT_EQ(r.eigensolver, "block-lanczos");
+  EXPECT_EQ(single.eigensolver, "lanczos");
+  ASSERT_EQ(r.superposed_modes, single.superposed_modes);
+  for (std::size_t i = 0; i < r.modes.size(); ++i) {
+    EXPECT_NEAR(r.modes[i].frequency_hz, single.modes[i].frequency_hz, 1e-9 * single.modes[i].frequency_hz);
+    EXPECT_NEAR(r.modes[i].effective_mass_z_kg, single.modes[i].effective_mass_z_kg, 1e-6);
+  }
+  EXPECT_NEAR(r.stht_peak, single.stht_peak, 1e-8 * single.stht_peak);
+  EXPECT_NEAR(r.stht_peak_frequency_hz, single.stht_peak_frequency_hz, 1e-6 * single.stht_peak_frequency_hz);
+  ASSERT_EQ(r.discs.size(), single.discs.size());
+  for (std::size_t d = 0; d < r.discs.size(); ++d)
+    EXPECT_NEAR(r.discs[d].max_mpa, single.discs[d].max_mpa, 1e-8 * single.discs[d].max_mpa);
+}
+
 TEST(evaluation, CoarseSpineModesAgreeWithEvaluation) {
   std::size_t dofs = 0;
   const auto m = spine::modes(coarse_spine(), 4, &dofs, true);

@@ -153,7 +153,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   const double cutoff_hz = options.mode_cutoff * options.fmax_hz;
   // The optional viscera column adds two in-plane dofs per node, all of their modes below 40 Hz.
   int count = std::max(options.modes, 24) + 2 * static_cast<int>(model.viscera_nodes.size());
-  auto pm = detail::prestressed_modes(model, count, options.geometric_stiffness);
+  auto pm = detail::prestressed_modes(model, count, options.geometric_stiffness, options.eigensolver);
   while (!pm.modal.frequencies_hz.empty() && pm.modal.frequencies_hz.back() < cutoff_hz &&
          static_cast<std::size_t>(count) < pm.system->size()) {
     count *= 2;
@@ -172,6 +172,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   const bool dashpots = has_dashpots(*pm.system);
   const bool direct = options.harmonic == "direct" || (options.harmonic == "auto" && dashpots);
   res.harmonic_method = direct ? "direct" : "modal";
+  res.eigensolver = pm.modal.eigensolver;
   // The direct solve uses the modes only to place the frequency grid.
   res.superposed_modes = direct ? 0 : static_cast<int>(pm.modal.frequencies_hz.size());
 

@@ -15,12 +15,14 @@ struct PrestressedModes {
   std::shared_ptr<const fe::System> system;
   std::optional<fe::StaticResult> preload;
   fe::ModalResult modal;
-  bool prestressed = false;                              // K_G(preload) is part of the modal stiffness
-  double system_s = 0.0, static_s = 0.0, modal_s = 0.0;  // wall time of the three steps
+  bool prestressed = false;  // K_G(preload) is part of the modal stiffness
+  fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos;  // for solve_modes
+  double system_s = 0.0, static_s = 0.0, modal_s = 0.0;          // wall time of the three steps
   const fe::StaticResult* prestress() const { return prestressed ? &*preload : nullptr; }
 };
 
-PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness);
+PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
+                                   fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos);
 // The modal step again with another mode count, on the same system, preload and solver (a null solver:
 // ModalAnalysis makes its own). modal_s accumulates.
 void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySolver> solver);

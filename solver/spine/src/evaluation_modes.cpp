@@ -17,10 +17,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness) {
+PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
+                                   fe::Eigensolver eigensolver) {
   if (count < 1)
     throw std::invalid_argument(fmt::format("evaluation: mode count {} must be at least 1", count));
   PrestressedModes out;
+  out.eigensolver = eigensolver;
   auto t0 = std::chrono::steady_clock::now();
   out.system = std::make_shared<const fe::System>(model.model);
   out.system_s = seconds_since(t0);
@@ -45,6 +47,7 @@ void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySo
   fe::ModalOptions mo;
   // A lumped chain has fewer dofs than the modes asked for: all of its modes are then the answer.
   mo.count = std::min<int>(count, static_cast<int>(pm.system->size()));
+  mo.eigensolver = pm.eigensolver;
   const auto t0 = std::chrono::steady_clock::now();
   pm.modal = fe::ModalAnalysis(pm.system).solve(mo, pm.prestress(), std::move(solver));
   pm.modal_s += seconds_since(t0);

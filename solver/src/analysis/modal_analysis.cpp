@@ -1,15 +1,16 @@
 #include "seatpan/fe/analysis/modal_analysis.hpp"
 
-#include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "seatpan/fe/analysis/block_lanczos.hpp"
 #include "seatpan/fe/analysis/geometric_stiffness.hpp"
 #include "seatpan/fe/linear_solver.hpp"
 
@@ -23,23 +24,30 @@ constexpr double rigid_body_eigenvalue = 4e-5;
 
 std::string unstable(const std::string& why) { return "prestress unstable (buckling): " + why; }
 
-// y = (K - σM)⁻¹ x with CHOLMOD. K and M share the Assembler's pattern, so K - σM is a value-array
+// Factorises K - σM on `solver`. K and M share the Assembler's pattern, so K - σM is a value-array
 // operation and the symbolic analysis is done once for any shift.
+void factorize_shifted(const SparseMatrix& K, const SparseMatrix& M, double sigma, CholeskySolver& solver) {
+  SparseMatrix A = K;
+  for (Eigen::Index k = 0; k < A.nonZeros(); ++k) A.valuePtr()[k] -= sigma * M.valuePtr()[k];
+  try {
+    solver.factorize(A, "modal analysis (K - σM)", false);
+  } catch (const SingularModelError& e) {
+    throw SingularModelError(unstable(std::string("an eigenvalue lies below the shift; ") + e.what()));
+  }
+}
+
+// y = (K - σM)⁻¹ x with CHOLMOD, for Spectra. `factorised_at`: the shift the solver already holds the
+// factor of (NaN: none), so that a fallback after block Lanczos does not factorise again.
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver)
-      : K_(K), M_(M), solver_(solver) {}
+  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver, double factorised_at)
+      : K_(K), M_(M), solver_(solver), factorised_at_(factorised_at) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
-    SparseMatrix A = K_;
-    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) A.valuePtr()[k] -= sigma * M_.valuePtr()[k];
-    try {
-      solver_.factorize(A, "modal analysis (K - σM)", false);
-    } catch (const SingularModelError& e) {
-      throw SingularModelError(unstable(std::string("an eigenvalue lies below the shift; ") + e.what()));
-    }
+    if (sigma != factorised_at_) factorize_shifted(K_, M_, sigma, solver_);
+    factorised_at_ = sigma;
   }
   void perform_op(const double* x, double* y) const {
     Eigen::Map<Eigen::VectorXd>(y, rows()) =
@@ -50,20 +58,23 @@ class ShiftInvert {
   const SparseMatrix& K_;
   const SparseMatrix& M_;
   CholeskySolver& solver_;
+  double factorised_at_;
 };
 
 // y = M x for Spectra's B-inner products. Its Lanczos step asks for M f twice for the same residual f
-// (norm(f), then Vᵀ M f in the orthogonality test, again after each re-orthogonalisation), and a product
-// with M costs about as much as a solve with the factor: the last product is kept and returned, bit for
-// bit, when the same x comes again.
-class MassProduct : public Spectra::SparseSymMatProd<double> {
+// (norm(f), then Vᵀ M f in the orthogonality test, again after each re-orthogonalisation): the last
+// product is kept and returned, bit for bit, when the same x comes again. M has both triangles stored,
+// so the plain product is used (Spectra's SparseSymMatProd reads one triangle, about twice as slowly).
+class MassProduct {
  public:
-  explicit MassProduct(const fe::SparseMatrix& M)
-      : SparseSymMatProd(M), last_x_(M.rows()), last_y_(M.rows()) {}
+  using Scalar = double;
+  explicit MassProduct(const fe::SparseMatrix& M) : M_(M), last_x_(M.rows()), last_y_(M.rows()) {}
+  Eigen::Index rows() const { return M_.rows(); }
+  Eigen::Index cols() const { return M_.cols(); }
   void perform_op(const double* x, double* y) const {
     const auto n = static_cast<std::size_t>(rows());
     if (!valid_ || std::memcmp(x, last_x_.data(), n * sizeof(double)) != 0) {
-      SparseSymMatProd::perform_op(x, last_y_.data());
+      last_y_.noalias() = M_ * Eigen::Map<const Eigen::VectorXd>(x, rows());
       std::copy(x, x + n, last_x_.data());
       valid_ = true;
     }
@@ -71,6 +82,7 @@ class MassProduct : public Spectra::SparseSymMatProd<double> {
   }
 
  private:
+  const fe::SparseMatrix& M_;
   mutable Eigen::VectorXd last_x_, last_y_;
   mutable bool valid_ = false;
 };
@@ -112,10 +124,11 @@ Eigenpairs dense_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, double
 }
 
 Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver,
-                              const ModalOptions& o, int nev) {
+                              const ModalOptions& o, int nev,
+                              double factorised_at = std::numeric_limits<double>::quiet_NaN()) {
   const auto n = K.rows();
   const auto ncv = static_cast<Eigen::Index>(std::min<Eigen::Index>(n, std::max(2 * nev + 1, nev + 20)));
-  ShiftInvert op(K, M, solver);
+  ShiftInvert op(K, M, solver, factorised_at);
   MassProduct Bop(M);
   Spectra::SymGEigsShiftSolver<ShiftInvert, MassProduct, Spectra::GEigsMode::ShiftInvert> es(op, Bop, nev,
                                                                                              ncv, o.shift);
@@ -128,6 +141,59 @@ Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Chol
                              " iterations (tolerance " + std::to_string(o.tolerance) + ")");
   }
   return {es.eigenvalues(), es.eigenvectors()};
+}
+
+Eigenpairs block_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver,
+                            const ModalOptions& o, int nev) {
+  factorize_shifted(K, M, o.shift, solver);
+  auto r = block_lanczos(M, solver, o.shift, nev, {.block_size = o.block_size, .tolerance = o.tolerance});
+  return {std::move(r.values), std::move(r.vectors)};
+}
+
+// Mass-normalises the modes (largest component positive, a deterministic sign) and checks each pair's
+// residual; returns the frequencies. Throws SingularModelError for a clearly negative eigenvalue (buckling)
+// and std::runtime_error for a pair that did not converge.
+std::vector<double> normalise_and_check(const Eigen::VectorXd& eigenvalues, Eigen::MatrixXd& modes,
+                                        const SparseMatrix& K, const SparseMatrix& M) {
+  double stiffness_scale = 0.0;
+  for (Eigen::Index c = 0; c < K.outerSize(); ++c)
+    stiffness_scale = std::max(stiffness_scale, std::abs(K.coeff(c, c)));
+  // M Φ and K Φ for all modes in one pass over each matrix (a product per mode would stream the 45 MB
+  // matrices 2m times at the default mesh).
+  const Eigen::MatrixXd MPhi = M * modes;
+  const Eigen::MatrixXd KPhi = K * modes;
+  std::vector<double> frequencies_hz;
+  for (Eigen::Index j = 0; j < modes.cols(); ++j) {
+    const double lambda = eigenvalues[j];
+    if (lambda < -rigid_body_eigenvalue) {
+      throw SingularModelError(unstable("mode " + std::to_string(j + 1) + " has the negative eigenvalue " +
+                                        std::to_string(lambda) + " (rad/s)²"));
+    }
+    auto phi = modes.col(j);
+    const double mass = phi.dot(MPhi.col(j));
+    if (!(mass > 0.0) || !std::isfinite(mass)) {
+      throw std::runtime_error("modal analysis: mode " + std::to_string(j + 1) + " has no mass");
+    }
+    double scale = 1.0 / std::sqrt(mass);
+    Eigen::Index imax = 0;
+    phi.cwiseAbs().maxCoeff(&imax);
+    if (phi[imax] < 0) scale = -scale;
+    phi *= scale;
+    // Residual check guards the eigensolvers (Spectra 1.0.1 has known restart issues, spectra#159):
+    // relative to the mode's own forces, or - for rigid-body modes, whose forces are round-off - to
+    // the stiffness scale of the model.
+    const Eigen::VectorXd Mphi = scale * MPhi.col(j);
+    const Eigen::VectorXd Kphi = scale * KPhi.col(j);
+    const double residual = (Kphi - lambda * Mphi).norm();
+    const double own = std::max(Kphi.norm(), std::abs(lambda) * Mphi.norm());
+    if (residual > 1e-6 * own && residual > 1e-10 * stiffness_scale * phi.norm()) {
+      throw std::runtime_error("modal analysis: mode " + std::to_string(j + 1) +
+                               " did not converge (residual " +
+                               std::to_string(residual / std::max(own, 1e-300)) + ")");
+    }
+    frequencies_hz.push_back(std::sqrt(std::max(lambda, 0.0)) / (2.0 * std::numbers::pi));
+  }
+  return frequencies_hz;
 }
 
 }  // namespace
@@ -155,56 +221,37 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
   const bool dense = n <= 2 * static_cast<Eigen::Index>(wanted) + 1;
   if (!dense && !solver)
     solver = std::make_shared<CholeskySolver>([sys = system_](Eigen::Index q) { return sys->describe_q(q); });
-  Eigenpairs pairs = dense ? dense_eigenpairs(*K, M, options.shift, count)
-                           : lanczos_eigenpairs(*K, M, *solver, options, wanted);
-  const auto m = std::min<Eigen::Index>(count, pairs.values.size());
-
-  double stiffness_scale = 0.0;
-  for (Eigen::Index c = 0; c < K->outerSize(); ++c)
-    stiffness_scale = std::max(stiffness_scale, std::abs(K->coeff(c, c)));
-
   ModalResult r;
   r.dofs = system.size();
   r.prestressed = prestress != nullptr;
   r.stiffness = K;
-  if (!dense) r.solver = std::move(solver);
-  r.eigenvalues = pairs.values.head(m);
-  r.modes = pairs.vectors.leftCols(m);
-  // M Φ and K Φ for all modes in one pass over each matrix (a product per mode would stream the 45 MB
-  // matrices 2m times at the default mesh).
-  const Eigen::MatrixXd MPhi = M * r.modes;
-  const Eigen::MatrixXd KPhi = *K * r.modes;
-  for (Eigen::Index j = 0; j < m; ++j) {
-    const double lambda = r.eigenvalues[j];
-    if (lambda < -rigid_body_eigenvalue) {
-      throw SingularModelError(unstable("mode " + std::to_string(j + 1) + " has the negative eigenvalue " +
-                                        std::to_string(lambda) + " (rad/s)²"));
+  const auto finish = [&](Eigenpairs pairs, std::string eigensolver) {
+    const auto m = std::min<Eigen::Index>(count, pairs.values.size());
+    r.eigenvalues = pairs.values.head(m);
+    r.modes = pairs.vectors.leftCols(m);
+    r.frequencies_hz = normalise_and_check(r.eigenvalues, r.modes, *K, M);
+    r.eigensolver = std::move(eigensolver);
+  };
+  if (dense) {
+    finish(dense_eigenpairs(*K, M, options.shift, count), "dense");
+  } else if (options.eigensolver == Eigensolver::lanczos) {
+    finish(lanczos_eigenpairs(*K, M, *solver, options, wanted), "lanczos");
+  } else {
+    // Block Lanczos certifies its own convergence and the residual check below verifies every pair; if
+    // either fails (so far only seen on small free-floating test bodies, whose rigid-body modes at
+    // θ = 1/|σ| dwarf the elastic ones), Spectra's Lanczos takes over on the same factor. Buckling
+    // (SingularModelError) is a verdict on the model, not a convergence failure: it is not retried.
+    try {
+      finish(block_eigenpairs(*K, M, *solver, options, wanted), "block-lanczos");
+    } catch (const SingularModelError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      finish(lanczos_eigenpairs(*K, M, *solver, options, wanted, options.shift),
+             std::string("lanczos (block Lanczos: ") + e.what() + ")");
     }
-    auto phi = r.modes.col(j);
-    const double mass = phi.dot(MPhi.col(j));
-    if (!(mass > 0.0) || !std::isfinite(mass)) {
-      throw std::runtime_error("modal analysis: mode " + std::to_string(j + 1) + " has no mass");
-    }
-    // Mass-normalised, with a deterministic sign: the largest component positive.
-    double scale = 1.0 / std::sqrt(mass);
-    Eigen::Index imax = 0;
-    phi.cwiseAbs().maxCoeff(&imax);
-    if (phi[imax] < 0) scale = -scale;
-    phi *= scale;
-    // Residual check guards the eigensolver (Spectra 1.0.1 has known restart issues, spectra#159):
-    // relative to the mode's own forces, or - for rigid-body modes, whose forces are round-off - to
-    // the stiffness scale of the model.
-    const Eigen::VectorXd Mphi = scale * MPhi.col(j);
-    const Eigen::VectorXd Kphi = scale * KPhi.col(j);
-    const double residual = (Kphi - lambda * Mphi).norm();
-    const double own = std::max(Kphi.norm(), std::abs(lambda) * Mphi.norm());
-    if (residual > 1e-6 * own && residual > 1e-10 * stiffness_scale * phi.norm()) {
-      throw std::runtime_error("modal analysis: mode " + std::to_string(j + 1) +
-                               " did not converge (residual " +
-                               std::to_string(residual / std::max(own, 1e-300)) + ")");
-    }
-    r.frequencies_hz.push_back(std::sqrt(std::max(lambda, 0.0)) / (2.0 * std::numbers::pi));
   }
+  if (!dense) r.solver = std::move(solver);
+  const auto m = r.modes.cols();
 
   r.participation.resize(m, 3);
   r.effective_mass.resize(m, 3);

@@ -1,14 +1,17 @@
 #pragma once
 // Modal analysis: the lowest N eigenpairs of (K [+ K_G]) φ = ω² M φ over the independent dofs, by
-// shift-invert Lanczos (Spectra's SymGEigsShiftSolver with a CHOLMOD-factorised K - σM operator, σ < 0
-// so that K - σM is positive definite even with rigid-body modes). Small systems (fewer than
-// 2*(count+extra)+2 dofs) use a dense generalized eigensolver instead, where Lanczos cannot run.
+// shift-invert Lanczos on a CHOLMOD-factorised K - σM operator (σ < 0 so that K - σM is positive definite
+// even with rigid-body modes): block Lanczos (block_lanczos.hpp, the default: its solves take a block of
+// right-hand sides at once), or Spectra's single-vector SymGEigsShiftSolver, the reference it is tested
+// against. Small systems (fewer than 2*(count+extra)+2 dofs) use a dense generalized eigensolver instead,
+// where Lanczos cannot run.
 //
 // Modes are mass-normalised (φᵀ M φ = 1). Participation factors Γ_j = φ_jᵀ M r and effective modal
 // masses Γ_j² are given per direction x, y, z (r = rigid translation of the independent dofs); the
 // total mass per direction rᵀ M r is the limit of their sum over all modes.
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "seatpan/fe/analysis/static_analysis.hpp"
@@ -18,12 +21,16 @@ namespace seatpan::fe {
 
 class CholeskySolver;
 
+enum class Eigensolver { block_lanczos, lanczos };
+
 struct ModalOptions {
-  int count = 10;       // modes wanted
-  int extra = 4;        // extra modes iterated (clusters and multiplicities converge reliably)
-  double shift = -1.0;  // σ in (rad/s)²; must be below the lowest eigenvalue (negative)
-  double tolerance = 1e-10;
-  int max_iterations = 1000;
+  int count = 10;             // modes wanted
+  int extra = 4;              // extra modes iterated (clusters and multiplicities converge reliably)
+  double shift = -1.0;        // σ in (rad/s)²; must be below the lowest eigenvalue (negative)
+  double tolerance = 1e-10;   // relative residual of the shift-invert eigenpairs (both eigensolvers)
+  int max_iterations = 1000;  // Spectra's restarts (lanczos only)
+  Eigensolver eigensolver = Eigensolver::block_lanczos;
+  int block_size = 8;  // right-hand sides per solve (block_lanczos only)
 };
 
 struct ModalResult {
@@ -36,6 +43,8 @@ struct ModalResult {
   Eigen::Vector3d total_mass = Eigen::Vector3d::Zero();  // rᵀ M r per direction (t)
   std::size_t dofs = 0;                                  // independent (free) dofs
   bool prestressed = false;
+  // "dense", "lanczos", "block-lanczos", or "lanczos (block Lanczos: <why it gave up>)" after a fallback.
+  std::string eigensolver;
   // The stiffness the modes belong to (K or K + K_G), kept for the harmonic residual correction.
   std::shared_ptr<const SparseMatrix> stiffness;
   // The solver holding the shift-invert Lanczos factor of stiffness - σM (null for the dense path). The

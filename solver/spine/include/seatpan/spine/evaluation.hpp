@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "seatpan/fe/analysis/modal_analysis.hpp"
 #include "seatpan/spine/spine_model.hpp"
 
 namespace seatpan::spine {
@@ -32,6 +33,9 @@ struct EvaluationOptions {
   // preload still gives the static pressures, but modes and STHT use the unstressed K (a diagnostic for
   // models whose linearised prestress is unstable; results say which was used).
   bool geometric_stiffness = true;
+  // The modal step's eigensolver (fe::ModalOptions::eigensolver): block Lanczos, or Spectra's Lanczos,
+  // the reference it is tested and benchmarked against.
+  fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos;
 };
 
 struct DiscPressure {
@@ -79,6 +83,7 @@ struct EvaluationResult {
   double elapsed_s = 0.0;
   EvaluationTiming timing;
   std::string harmonic_method;  // "direct" or "modal" (what "auto" resolved to)
+  std::string eigensolver;      // what computed the modes (fe::ModalResult::eigensolver)
   double damping_ratio = 0.0;   // modal damping ratio used by "modal"; 0 for "direct" (dashpots only)
   bool prestressed = false;     // K_G of the gravity preload was in the modal/harmonic stiffness
 };
