@@ -4,6 +4,7 @@
 // (it exits non-zero only if the frequencies disagree by more than --tolerance or a solver fails).
 //
 //   bench_modal --size 100k|1m [--modes 20] [--threads 2] [--no-ccx] [--keep DIR]
+//               [--eigensolver block-lanczos|lanczos]
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
   app.add_option("--modes", modes, "number of modes")->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "OMP_NUM_THREADS for seatpan and ccx")->check(CLI::PositiveNumber);
   app.add_flag("--no-ccx", no_ccx, "skip the CalculiX run");
+  std::string eigensolver = "block-lanczos";
+  app.add_option("--eigensolver", eigensolver, "seatpan's eigensolver")
+      ->check(CLI::IsMember({"block-lanczos", "lanczos"}));
   app.add_option("--tolerance", tolerance, "relative frequency agreement required");
   app.add_option("--keep", keep, "keep the ccx deck and output in this directory");
   CLI11_PARSE(app, argc, argv);
@@ -80,12 +84,15 @@ int main(int argc, char** argv) {
     const double t_setup = seconds_since(t0);
     fe::ModalOptions options;
     options.count = modes;
+    options.eigensolver =
+        eigensolver == "lanczos" ? fe::Eigensolver::lanczos : fe::Eigensolver::block_lanczos;
     const auto ours = analysis.solve(options);
     const double t_ours = seconds_since(t0);
     const double cpu_ours = cpu_seconds_self() - cpu0;
     const long rss_ours = peak_rss_self_kib();
-    std::cout << fmt::format("seatpan: {:.2f} s (assembly {:.2f} s), peak RSS {:.0f} MiB, {} dofs\n", t_ours,
-                             t_setup, rss_ours / 1024.0, ours.dofs);
+    std::cout << fmt::format(
+        "seatpan: {:.2f} s (assembly {:.2f} s), peak RSS {:.0f} MiB, {} dofs, eigensolver {}\n", t_ours,
+        t_setup, rss_ours / 1024.0, ours.dofs, ours.eigensolver);
 
     fe::io::CcxResult ccx;
     if (!no_ccx) {

@@ -237,7 +237,7 @@ BlockLanczosResult block_lanczos(const SparseMatrix& M, const CholeskySolver& so
   const Eigen::Index b = std::min<Eigen::Index>(options.block_size, n);
   const Eigen::Index cap = options.max_basis > 0
                                ? std::min<Eigen::Index>(options.max_basis, n)
-                               : std::min<Eigen::Index>(n, std::max<Eigen::Index>(6 * nev, nev + 12 * b));
+                               : std::min<Eigen::Index>(n, std::max<Eigen::Index>(8 * nev, nev + 16 * b));
   if (cap < nev)
     throw std::invalid_argument("block Lanczos: max_basis " + std::to_string(cap) + " is below the " +
                                 std::to_string(nev) + " eigenpairs asked for");

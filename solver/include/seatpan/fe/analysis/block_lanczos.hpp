@@ -25,7 +25,7 @@ class CholeskySolver;
 struct BlockLanczosOptions {
   int block_size = 16;
   double tolerance = 1e-10;
-  // Largest basis (columns) before giving up; 0: min(n, max(6 nev, nev + 12 block_size)).
+  // Largest basis (columns) before giving up; 0: min(n, max(8 nev, nev + 16 block_size)).
   int max_basis = 0;
 };
 
