@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <numbers>
 
+#include "apparent_mass_bound.hpp"
 #include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/evaluation.hpp"
 #include "seatpan/spine/mesh_measures.hpp"
@@ -128,16 +128,7 @@ TEST(evaluation, CoarseSpineApparentMassStartsAtTheSupportedMass) {
   EXPECT_GT(r.static_mass_kg, model.masses.total_kg);  // + the sacrum, on the base
   EXPECT_LT(r.static_mass_kg, model.masses.total_kg + 0.2);
   ASSERT_EQ(r.apparent_mass_kg.size(), r.frequency_hz.size());
-  const double f = r.frequency_hz.front();
-  double bound = 0.0, kept = 0.0;
-  for (const auto& md : r.modes) {
-    const double r2 = (f / md.frequency_hz) * (f / md.frequency_hz);
-    bound += md.effective_mass_z_kg * r2 /
-             std::abs(std::complex<double>(1.0 - r2, 2.0 * r.damping_ratio * std::sqrt(r2)));
-    kept += md.effective_mass_z_kg;
-  }
-  const double r2 = (f / r.modes.back().frequency_hz) * (f / r.modes.back().frequency_hz);
-  bound = 1.01 * (bound + (m_s - kept) * r2 / (1.0 - r2));
+  const double bound = seatpan::test::apparent_mass_low_frequency_bound(r, m_s);
   EXPECT_LT(bound, 0.05 * m_s);  // the check is a sharp one
   EXPECT_NEAR(r.apparent_mass_kg.front(), r.static_mass_kg, bound);
   EXPECT_NEAR(r.apparent_mass_phase_deg.front(), 0.0, std::asin(bound / m_s) * 180.0 / std::numbers::pi);

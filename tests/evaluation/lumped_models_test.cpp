@@ -63,14 +63,20 @@ TEST(lumped, ModelsCarryTheTablesMasses) {
 // absolute-coordinate solve). Tolerance 1e-8 relative on the complex ratio, i.e. modulus and phase.
 class LumpedEngine : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(LumpedEngine, SthtMatchesClosedForm) {
-  const auto model = build_reference_model(GetParam());
-  const auto system = lumped_system(GetParam());
+// 0.1-25 Hz, at least 120 points plus the resonance clusters: wider than the default band, so that every
+// mode of both chains is inside it.
+spine::EvaluationOptions wide_band() {
   spine::EvaluationOptions o;
   o.points = 120;
   o.fmin_hz = 0.1;
   o.fmax_hz = 25.0;
-  const auto r = spine::evaluate(model, o);
+  return o;
+}
+
+TEST_P(LumpedEngine, SthtMatchesClosedForm) {
+  const auto model = build_reference_model(GetParam());
+  const auto system = lumped_system(GetParam());
+  const auto r = spine::evaluate(model, wide_band());
   EXPECT_EQ(r.harmonic_method, "direct");
   ASSERT_GE(r.frequency_hz.size(), 100u);
   for (std::size_t i = 0; i < r.frequency_hz.size(); ++i) {
@@ -93,11 +99,7 @@ TEST_P(LumpedEngine, SthtMatchesClosedForm) {
 TEST_P(LumpedEngine, ApparentMassMatchesClosedForm) {
   const auto model = build_reference_model(GetParam());
   const auto system = lumped_system(GetParam());
-  spine::EvaluationOptions o;
-  o.points = 120;
-  o.fmin_hz = 0.1;
-  o.fmax_hz = 25.0;
-  const auto r = spine::evaluate(model, o);
+  const auto r = spine::evaluate(model, wide_band());
   ASSERT_EQ(r.apparent_mass_kg.size(), r.frequency_hz.size());
   ASSERT_EQ(r.apparent_mass_phase_deg.size(), r.frequency_hz.size());
   for (std::size_t i = 0; i < r.frequency_hz.size(); ++i) {

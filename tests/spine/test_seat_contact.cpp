@@ -5,10 +5,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <complex>
 #include <numbers>
 #include <stdexcept>
 
+#include "../evaluation/apparent_mass_bound.hpp"
 #include "seatpan/fe/analysis/static_analysis.hpp"
 #include "seatpan/fe/units.hpp"
 #include "seatpan/spine/anatomy.hpp"
@@ -179,16 +179,7 @@ TEST(SeatContact, TissuePipelineIsStableAtThePanLimits) {
     // dynamic response, bounded from the run's own modal table as in
     // evaluation.CoarseSpineApparentMassStartsAtTheSupportedMass (here the 0.7 Hz sway mode dominates it).
     EXPECT_NEAR(r.static_mass_kg, tissue(angle).masses.total_kg, 1e-7 * r.static_mass_kg) << angle;
-    const double f = r.frequency_hz.front();
-    double bound = 0.0, kept = 0.0;
-    for (const auto& md : r.modes) {
-      const double r2 = (f / md.frequency_hz) * (f / md.frequency_hz);
-      bound += md.effective_mass_z_kg * r2 /
-               std::abs(std::complex<double>(1.0 - r2, 2.0 * r.damping_ratio * std::sqrt(r2)));
-      kept += md.effective_mass_z_kg;
-    }
-    const double r2 = (f / r.modes.back().frequency_hz) * (f / r.modes.back().frequency_hz);
-    bound = 1.01 * (bound + (r.static_mass_kg - kept) * r2 / (1.0 - r2));
+    const double bound = seatpan::test::apparent_mass_low_frequency_bound(r, r.static_mass_kg);
     EXPECT_LT(bound, 0.1 * r.static_mass_kg) << angle;
     EXPECT_NEAR(r.apparent_mass_kg.front(), r.static_mass_kg, bound) << angle;
     EXPECT_GT(r.apparent_mass_peak_kg, r.static_mass_kg) << angle;

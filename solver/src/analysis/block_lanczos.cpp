@@ -35,10 +35,11 @@ constexpr double ill_conditioned = 1e-6;
 // The residual of a Ritz pair cannot fall below about ε θ_max: every product with Op adds round-off of
 // that size along the modes with the largest θ. With rigid-body modes (θ = 1/|σ|) far above the elastic
 // ones (θ ~ 10⁻¹⁰ in the hex tests), that floor is 10⁻⁶ of an elastic θ, above any tolerance, and a basis
-// grown past it only loses orthogonality. Such a residual lies along the large-θ modes, which the basis
-// holds: in K φ - λ M φ it is weighted by |σ| M, not by K, so the eigenpair is accurate (the modal
-// analysis checks that residual). A pair at the floor is therefore accepted. On the spine (no rigid-body
-// modes, θ_max/θ ≤ 2·10³) the floor is below the tolerance and never decides.
+// grown past it only loses orthogonality. A pair at the floor is therefore accepted as converged as far
+// as this method can tell; whether it is accurate enough is decided by the modal analysis's own residual
+// check in K φ - λ M φ (for the free hex body of the tests it is not, 3·10⁻⁶ against 10⁻⁶, and the modal
+// analysis hands over to Spectra's Lanczos). On the spine (no rigid-body modes, θ_max/θ ≤ 2·10³) the floor
+// is below the tolerance and never decides.
 constexpr double roundoff_floor = 100.0 * std::numeric_limits<double>::epsilon();
 
 // Y = M X. M is symmetric with both triangles stored (SparseMatrix), so its compressed-column arrays read
@@ -102,15 +103,12 @@ struct Basis {
     return C;
   }
   // One classical Gram-Schmidt pass in the M-inner product against the blocks from `first` on:
-  // C = Vᵀ M W, W ← W - V C, and MW ← MW - MV C when MW is given. Returns C.
-  Eigen::MatrixXd project_out(Block& W, std::size_t first = 0, Block* MW = nullptr) const {
+  // C = Vᵀ M W, W ← W - V C. Returns C.
+  Eigen::MatrixXd project_out(Block& W, std::size_t first = 0) const {
     const Eigen::MatrixXd C = coefficients(W, first);
     Eigen::Index row = 0;
     for (std::size_t i = 0; i < V.size(); ++i) {
-      if (i >= first) {
-        W.noalias() -= V[i] * C.middleRows(row, V[i].cols());
-        if (MW) MW->noalias() -= MV[i] * C.middleRows(row, V[i].cols());
-      }
+      if (i >= first) W.noalias() -= V[i] * C.middleRows(row, V[i].cols());
       row += V[i].cols();
     }
     return C;

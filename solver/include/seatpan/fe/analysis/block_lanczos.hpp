@@ -13,7 +13,8 @@
 // Convergence of a Ritz pair (θ, x = V s): the block Arnoldi relation Op V = V H + V_next R E_lastᵀ gives
 // its residual ‖Op x - θ x‖_M = ‖R s_last‖ exactly, with no further products; a pair is accepted when
 // that is below tolerance · θ, the criterion Spectra (the single-vector path) applies to the same
-// operator.
+// operator, or below the round-off floor 100 ε θ_max (block_lanczos.cpp says why). The caller checks
+// the pairs in K φ - λ M φ (ModalAnalysis does).
 #include <Eigen/Core>
 
 #include "seatpan/fe/assembler.hpp"
