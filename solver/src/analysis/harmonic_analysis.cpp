@@ -10,6 +10,7 @@
 #include "seatpan/fe/analysis/geometric_stiffness.hpp"
 #include "seatpan/fe/analysis/stress_recovery.hpp"
 #include "seatpan/fe/linear_solver.hpp"
+#include "seatpan/fe/parallel_for.hpp"
 
 namespace seatpan::fe {
 
@@ -261,14 +262,27 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
   OPhi_ = O * Phi;
   Oresidual_ = O * residual;
   // Set stresses of every mode and of the residual (the last field), so each frequency is a small
-  // product. The nodal fields are expanded once, not once per set.
+  // product. The nodal fields are expanded once, not once per set. Fields and sets are independent, so
+  // both loops run over the cores (each result is computed exactly as on one thread, and stored in its own
+  // slot: the same numbers on any number of cores).
   if (!o.element_sets.empty()) {
-    std::vector<Eigen::VectorXd> u;
-    for (Eigen::Index j = 0; j < m; ++j)
-      u.push_back(system.nodal_translations(system.expand(Eigen::VectorXd(Phi.col(j)))));
-    u.push_back(system.nodal_translations(system.expand(residual)));
-    for (const auto& set : o.element_sets) {
-      const auto s = StressRecovery::set_averages_linear(system.model(), set, u);
+    const auto fields = static_cast<std::size_t>(m) + 1;
+    std::vector<Eigen::VectorXd> u(fields);
+    parallel_for(
+        fields,
+        [&](std::size_t j) {
+          const auto jj = static_cast<Eigen::Index>(j);
+          u[j] = system.nodal_translations(system.expand(jj < m ? Eigen::VectorXd(Phi.col(jj)) : residual));
+        },
+        4, 1);
+    std::vector<std::vector<Voigt>> stress(o.element_sets.size());
+    parallel_for(
+        stress.size(),
+        [&](std::size_t k) {
+          stress[k] = StressRecovery::set_averages_linear(system.model(), o.element_sets[k], u);
+        },
+        4, 1);
+    for (const auto& s : stress) {
       Eigen::Matrix<double, 6, Eigen::Dynamic> S(6, m);
       for (Eigen::Index j = 0; j < m; ++j) S.col(j) = s[static_cast<std::size_t>(j)];
       mode_stress_.push_back(S);
