@@ -80,7 +80,7 @@ TEST(Assembler, SymmetricOperatorsAndTotalMass) {
     for (int d = 0; d < 3; ++d) {
       const Eigen::VectorXd r = s.rigid_translation(Vec3::Unit(d));
       EXPECT_NEAR(r.dot(s.M() * r), total, 1e-12 * total);
-      EXPECT_NEAR(s.base_inertia(Vec3::Unit(d)).sum(), total, 1e-12 * total);
+      EXPECT_NEAR(s.base_inertia(Vec3::Unit(d)).load.sum(), total, 1e-12 * total);
     }
   }
 }

@@ -50,22 +50,7 @@ void validate(const HarmonicOptions& o) {
   validate_setup(o);
 }
 
-// The inertia of the base excitation, from one pass over the mass elements: the load row
-// b = Tᵀ M_all r_all (System::base_inertia) and the mass r_allᵀ M_all r_all of everything that moves with
-// a rigid translation d, fixed and slave dofs included (r_all: translation d of every node, rotations 0).
-struct BaseInertia {
-  Eigen::VectorXd load;
-  double supported_mass = 0.0;
-};
-
-BaseInertia base_inertia(const System& system, const Vec3& d) {
-  const Eigen::VectorXd f_all = system.assembler().mass_times_translation(d, system.mass_kind());
-  BaseInertia b{system.assembler().reduce(f_all), 0.0};
-  const DofMap& dofs = system.dofs();
-  for (std::size_t n = 0; n < dofs.node_count(); ++n)
-    b.supported_mass += d.dot(Vec3(f_all.segment<3>(dofs.dof(static_cast<std::int32_t>(n), 0))));
-  return b;
-}
+using BaseInertia = System::BaseInertia;
 
 // Total base reaction along d (HarmonicOptions::base_reaction). The dynamic forces on the body are the
 // reactions at the fixed dofs and the forces of elements grounded on the base (SpringGround,
@@ -193,7 +178,7 @@ ModalHarmonicSolver::ModalHarmonicSolver(std::shared_ptr<const System> system_pt
   if (!modal.stiffness)
     throw std::invalid_argument("harmonic analysis: the modal result carries no stiffness");
 
-  const BaseInertia inertia = base_inertia(system, o.direction);
+  const BaseInertia inertia = system.base_inertia(o.direction);
   supported_mass_ = inertia.supported_mass;
   const Eigen::VectorXd F = -o.base_acceleration * inertia.load;
   lambda_ = modal.eigenvalues;
@@ -329,7 +314,7 @@ HarmonicResult HarmonicAnalysis::solve_direct(const HarmonicOptions& o, const St
   if (K.nonZeros() != M.nonZeros() || (dashpots && Cd.nonZeros() != M.nonZeros())) {
     throw std::logic_error("harmonic analysis: K, M and C do not share one pattern");
   }
-  const BaseInertia inertia = base_inertia(system, o.direction);
+  const BaseInertia inertia = system.base_inertia(o.direction);
   const Eigen::VectorXcd F = (-o.base_acceleration * inertia.load).cast<Complex>();
   const SparseMatrix O = output_operator(system, o, inertia);
 

@@ -49,8 +49,12 @@ Eigen::VectorXd System::rigid_translation(const Vec3& d) const {
   return r;
 }
 
-Eigen::VectorXd System::base_inertia(const Vec3& d) const {
-  return assembler_.reduce(assembler_.mass_times_translation(d, options_.mass));
+System::BaseInertia System::base_inertia(const Vec3& d) const {
+  const Eigen::VectorXd f_all = assembler_.mass_times_translation(d, options_.mass);
+  BaseInertia b{assembler_.reduce(f_all), 0.0};
+  for (std::size_t n = 0; n < dofs_.node_count(); ++n)
+    b.supported_mass += d.dot(Vec3(f_all.segment<3>(dofs_.dof(static_cast<std::int32_t>(n), 0))));
+  return b;
 }
 
 namespace {

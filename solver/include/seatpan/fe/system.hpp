@@ -38,9 +38,17 @@ class System {
   // Rigid translation of the independent dofs by unit vector d (translations d, rotations 0):
   // the influence vector r of the participation factors Γ = φᵀ M r.
   Eigen::VectorXd rigid_translation(const Vec3& d) const;
-  // Tᵀ M_all r_all with r_all the translation d of EVERY node, fixed ones included: the inertia load
-  // -a_g * this of a base excitation a_g d (includes the mass coupling to the moving base nodes).
-  Eigen::VectorXd base_inertia(const Vec3& d) const;
+  // The inertia of a base excitation a_g d, from one pass over the mass elements, with r_all the
+  // translation d of EVERY node, fixed ones included (rotations 0):
+  //  - load: Tᵀ M_all r_all, the inertia load is -a_g * load (includes the mass coupling to the moving base
+  //    nodes);
+  //  - supported_mass: r_allᵀ M_all r_all, every mass that moves with the base, fixed and slave dofs
+  //    included (the f -> 0 limit of the apparent mass).
+  struct BaseInertia {
+    Eigen::VectorXd load;
+    double supported_mass = 0.0;
+  };
+  BaseInertia base_inertia(const Vec3& d) const;
 
   Eigen::VectorXd expand(const Eigen::VectorXd& q) const { return constraints_.expand(q); }  // all dofs
   Eigen::VectorXcd expand(const Eigen::VectorXcd& q) const { return constraints_.expand(q); }
