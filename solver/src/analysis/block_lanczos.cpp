@@ -1,5 +1,7 @@
 #include "seatpan/fe/analysis/block_lanczos.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -292,10 +294,9 @@ BlockLanczosResult block_lanczos(const SparseMatrix& M, const CholeskySolver& so
     // orthogonal to it (no coupling to the previous block in H).
     if (next.V.cols() == 0 && k < cap) next = start(static_cast<std::uint64_t>(step));
     if (next.V.cols() == 0 || k + next.V.cols() > cap) {
-      throw std::runtime_error("block Lanczos: " + std::to_string(nev) +
-                               " eigenpairs did not converge in a basis of " + std::to_string(k) +
-                               " vectors (block " + std::to_string(b) + ", tolerance " +
-                               std::to_string(options.tolerance) + ")");
+      throw std::runtime_error(fmt::format(
+          "block Lanczos: {} eigenpairs did not converge in a basis of {} vectors (block {}, tolerance {:g})",
+          nev, k, b, options.tolerance));
     }
     basis.V.push_back(std::move(next.V));
     basis.MV.push_back(std::move(next.MV));

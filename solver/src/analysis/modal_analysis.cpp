@@ -1,6 +1,7 @@
 #include "seatpan/fe/analysis/modal_analysis.hpp"
 
 #include <Spectra/SymGEigsShiftSolver.h>
+#include <fmt/format.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -138,7 +139,7 @@ Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Chol
   if (es.info() != Spectra::CompInfo::Successful) {
     throw std::runtime_error("modal analysis: Lanczos converged " + std::to_string(converged) + " of " +
                              std::to_string(nev) + " eigenpairs in " + std::to_string(o.max_iterations) +
-                             " iterations (tolerance " + std::to_string(o.tolerance) + ")");
+                             " iterations (tolerance " + fmt::format("{:g}", o.tolerance) + ")");
   }
   return {es.eigenvalues(), es.eigenvectors()};
 }
