@@ -1,10 +1,13 @@
-// bench_evaluation [LEVEL...] [--angle DEG] [--no-geometric-stiffness] [--analyse-only] [--static-only]
-// [--eigensolver block-lanczos|lanczos|both]: one
+// bench_evaluation [LEVEL...] [--angle DEG] [--repeat N] [--no-geometric-stiffness] [--analyse-only]
+// [--static-only] [--eigensolver block-lanczos|lanczos|both]: one
 // evaluation (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh
 // level (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same
 // prestressed stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and
 // prints the size of the factor it predicts (to see whether a level fits in memory before running it).
 // --eigensolver both runs the evaluation with each eigensolver of the modal step, side by side.
+// --repeat N follows each level's evaluation with N more at angle + 5, + 10, ... deg, as the next
+// evaluations of a sweep or an optimisation run: same pattern (the ordering is remembered), memory that
+// the first one already touched.
 // Figures only: never pass/fail on time.
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -100,11 +103,13 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   double pmax = 0.0;
   for (const auto& d : r.discs) pmax = std::max(pmax, d.max_mpa);
   fmt::print(
-      "{:8s} dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported {:7.3f})  "
-      "CHOLMOD analyse {:6.3f} s + factorise {:6.3f} s  ratio eval/(analyse+factorise) {:6.2f}  "
-      "factor {:.3e} entries  peak RSS {:8.1f} MiB\n",
-      level, r.dofs, static_cast<long long>(K.nonZeros()), t_build, t_eval, r.elapsed_s, t_analyze, t_factor,
-      t_eval / (t_analyze + t_factor), chol.factor_nonzeros(), peak_rss_mib());
+      "{:8s} {:4.1f} deg  dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported {:7.3f}) "
+      " "
+      "CHOLMOD analyse {:6.3f} s{} + factorise {:6.3f} s  ratio eval/(analyse+factorise) {:6.2f}  "
+      "eval/factorise {:6.2f}  factor {:.3e} entries  peak RSS {:8.1f} MiB\n",
+      level, angle, r.dofs, static_cast<long long>(K.nonZeros()), t_build, t_eval, r.elapsed_s, t_analyze,
+      chol.stats().reused_orderings > 0 ? " (ordering reused)" : "", t_factor,
+      t_eval / (t_analyze + t_factor), t_eval / t_factor, chol.factor_nonzeros(), peak_rss_mib());
   fmt::print(
       "         f1..f4 {:.3f} {:.3f} {:.3f} {:.3f} Hz  STHT peak {:.4f} at {:.3f} Hz  max disc pressure "
       "{:.4f} "
@@ -115,10 +120,10 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   const auto& tm = r.timing;
   fmt::print(
       "         steps: system {:.3f}  static {:.3f}  modal {:.3f}  harmonic set-up {:.3f}  harmonic {:.3f}  "
-      "pressures {:.3f} s;  solver: {} analyse {:.3f} s, {} factorisations {:.3f} s, {} solves {:.3f} s\n",
+      "pressures {:.3f} s;  solver: {} analyse {:.3f} s{}, {} factorisations {:.3f} s, {} solves {:.3f} s\n",
       tm.system_s, tm.static_s, tm.modal_s, tm.harmonic_setup_s, tm.harmonic_s, tm.pressure_s,
-      tm.factorisations > 0 ? "1" : "0", tm.analyse_s, tm.factorisations, tm.factorise_s, tm.solves,
-      tm.solve_s);
+      tm.factorisations > 0 ? "1" : "0", tm.analyse_s, tm.ordering_reused ? " (ordering reused)" : "",
+      tm.factorisations, tm.factorise_s, tm.solves, tm.solve_s);
 }
 
 }  // namespace
@@ -126,6 +131,7 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
 int main(int argc, char** argv) {
   std::vector<std::string> levels;
   double angle = 0.0;
+  int repeat = 0;
   bool kg = true;
   bool analyse_only = false, static_only = false;
   std::vector<seatpan::fe::Eigensolver> eigensolvers{seatpan::fe::Eigensolver::block_lanczos};
@@ -152,6 +158,12 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--angle" && i + 1 < argc) {
       angle = std::atof(argv[++i]);
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::atoi(argv[++i]);
+      if (repeat < 0) {
+        fmt::print(stderr, "bench_evaluation: --repeat must be 0 or more, not {}\n", repeat);
+        return 2;
+      }
     } else {
       levels.push_back(a);
     }
@@ -162,7 +174,8 @@ int main(int argc, char** argv) {
              threads ? threads : "(unset)");
   try {
     for (const auto& l : levels)
-      for (const auto e : eigensolvers) bench(l, angle, kg, analyse_only, static_only, e);
+      for (const auto e : eigensolvers)
+        for (int k = 0; k <= repeat; ++k) bench(l, angle + 5.0 * k, kg, analyse_only, static_only, e);
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_evaluation: {}\n", e.what());
     return 1;

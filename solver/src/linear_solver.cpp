@@ -5,8 +5,12 @@
 #include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <list>
 #include <mutex>
+#include <optional>
+#include <vector>
 
 #include "suitesparse_memory.hpp"
 
@@ -18,10 +22,100 @@ namespace {
 // permutation and the rcond estimate are what a useful error message needs.
 class Cholmod : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
  public:
-  Cholmod() { cholmod().print = 0; }  // CHOLMOD would print its warnings to stdout (breaks --json)
+  Cholmod() {
+    cholmod_common& cm = common();
+    cm.print = 0;  // CHOLMOD would print its warnings to stdout (breaks --json)
+    // Try AMD and CHOLMOD's nested dissection, keep the one with the smaller factor. CHOLMOD's default
+    // tries METIS only when AMD's fill is poor, and keeps AMD at `default`, where nested dissection has
+    // 18 % fewer factor entries and 39 % fewer flops (docs/performance.md, sessions 9-10). The search
+    // costs 0.5 s more there, once per pattern (OrderingMemo); at `coarse` AMD wins, at `fine` it is
+    // what the default's METIS trial cost.
+    cm.nmethods = 2;
+    cm.method[0].ordering = CHOLMOD_AMD;
+    cm.method[1].ordering = CHOLMOD_NESDIS;
+  }
   cholmod_factor* factor() const { return m_cholmodFactor; }
   cholmod_common& common() { return cholmod(); }
+
+  // The symbolic analysis with a fill-reducing permutation found earlier for the same pattern (the final
+  // one, postordering included, so it is used as it is): what analyzePattern would compute, without the
+  // ordering searches.
+  void analyze_given(const Eigen::SparseMatrix<double>& A, std::vector<int>& perm) {
+    cholmod_common& cm = common();
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cm);
+    m_cholmodFactor = nullptr;
+    cholmod_sparse a = Eigen::viewAsCholmod(A.selfadjointView<Eigen::Lower>());
+    const int nmethods = cm.nmethods, ordering = cm.method[0].ordering, postorder = cm.postorder;
+    cm.nmethods = 1;
+    cm.method[0].ordering = CHOLMOD_GIVEN;
+    cm.postorder = 0;
+    m_cholmodFactor = cholmod_analyze_p(&a, perm.data(), nullptr, 0, &cm);
+    cm.nmethods = nmethods;
+    cm.method[0].ordering = ordering;
+    cm.postorder = postorder;
+    m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
 };
+
+// The fill-reducing orderings found so far, by pattern. An ordering is a function of the pattern alone
+// (AMD, METIS and CHOLMOD's choice between them read no values), and the spine's pattern is the same at
+// every angle: a sweep, an optimisation or a service's jobs repeat the same search each evaluation
+// (0.09-0.6 s at `default`, docs/performance.md). The memo keys on a hash of the pattern and keeps its
+// full permutation, so a hit gives the factor an uncached analysis would give, bit for bit (test
+// analysis.CholeskyOrdering.*). A hash collision - two patterns of the same size with one key - could only
+// hand out a valid permutation of another pattern, a slower factorisation, never a wrong one: every
+// permutation of an SPD matrix factorises.
+class OrderingMemo {
+ public:
+  static OrderingMemo& instance() {
+    static OrderingMemo memo;
+    return memo;
+  }
+  std::optional<std::vector<int>> find(std::uint64_t key, Eigen::Index n) {
+    const std::lock_guard lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->key == key && static_cast<Eigen::Index>(it->perm.size()) == n) {
+        entries_.splice(entries_.begin(), entries_, it);  // most recently used first
+        return entries_.front().perm;
+      }
+    }
+    return std::nullopt;
+  }
+  void remember(std::uint64_t key, std::vector<int> perm) {
+    const std::lock_guard lock(mutex_);
+    entries_.push_front({key, std::move(perm)});
+    // A few patterns at a time: the three mesh levels and the model variants of one process. A `fine`
+    // permutation is 2.9 MB; eight bound the memo at a few tens of MB.
+    while (entries_.size() > 8) entries_.pop_back();
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t key;
+    std::vector<int> perm;
+  };
+  std::mutex mutex_;
+  std::list<Entry> entries_;
+};
+
+// FNV-1a over the size and the compressed-column index arrays: the pattern's identity for the memo.
+std::uint64_t pattern_key(const Eigen::SparseMatrix<double>& A) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  mix(static_cast<std::uint64_t>(A.rows()));
+  mix(static_cast<std::uint64_t>(A.nonZeros()));
+  const auto* outer = A.outerIndexPtr();
+  for (Eigen::Index j = 0; j <= A.outerSize(); ++j) mix(static_cast<std::uint64_t>(outer[j]));
+  const auto* inner = A.innerIndexPtr();
+  for (Eigen::Index k = 0; k < A.nonZeros(); ++k) mix(static_cast<std::uint64_t>(inner[k]));
+  return h;
+}
 
 // Below this CHOLMOD rcond estimate ((min diag L / max diag L)², a pivot ratio) the matrix is taken as
 // numerically singular: an exactly singular K factorises with round-off pivots of order 1e-16 relative,
@@ -91,7 +185,21 @@ CholeskySolver& CholeskySolver::operator=(CholeskySolver&&) noexcept = default;
 void CholeskySolver::analyze(const Eigen::SparseMatrix<double>& A) {
   if (A.rows() != A.cols()) throw std::invalid_argument("CholeskySolver: matrix is not square");
   const auto t0 = std::chrono::steady_clock::now();
-  impl_->solver.analyzePattern(A);
+  // (An uncompressed matrix - only ever a test's - skips the memo.)
+  const std::uint64_t key = A.isCompressed() ? pattern_key(A) : 0;
+  std::optional<std::vector<int>> perm;
+  if (A.isCompressed()) perm = OrderingMemo::instance().find(key, A.rows());
+  if (perm) {
+    impl_->solver.analyze_given(A, *perm);
+    ++impl_->stats.reused_orderings;
+  } else {
+    impl_->solver.analyzePattern(A);
+    const cholmod_factor* L = impl_->solver.factor();
+    if (A.isCompressed() && impl_->solver.info() == Eigen::Success && L && L->Perm) {
+      const int* p = static_cast<const int*>(L->Perm);
+      OrderingMemo::instance().remember(key, std::vector<int>(p, p + L->n));
+    }
+  }
   impl_->stats.analyse_s += seconds_since(t0);
   ++impl_->stats.analyses;
   if (impl_->solver.info() != Eigen::Success) throw std::runtime_error("CHOLMOD: symbolic analysis failed");

@@ -286,6 +286,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
     res.timing.analyse_s = st.analyse_s;
     res.timing.factorise_s = st.factorise_s;
     res.timing.solve_s = st.solve_s;
+    res.timing.ordering_reused = st.reused_orderings > 0;
   }
   res.elapsed_s = seconds_since(t0);
   return res;

@@ -27,7 +27,10 @@ class CholeskySolver {
   CholeskySolver(CholeskySolver&&) noexcept;
   CholeskySolver& operator=(CholeskySolver&&) noexcept;
 
-  void analyze(const Eigen::SparseMatrix<double>& A);  // symbolic, once per pattern
+  // Symbolic, once per pattern. The fill-reducing ordering (the better of AMD and nested dissection) is
+  // remembered per pattern for the process, so a later analysis of the same pattern - the next angle of a
+  // sweep - skips the search and yields the same factor.
+  void analyze(const Eigen::SparseMatrix<double>& A);
   // Numeric factorisation; analyzes first if needed. Throws SingularModelError with `context` (e.g.
   // "static analysis") in the message, naming the failing dof, when A is not positive definite, or -
   // with check_conditioning - numerically singular (CHOLMOD rcond, a pivot ratio, below 1e-12; the
@@ -45,6 +48,7 @@ class CholeskySolver {
   // What this solver has done so far, for the benchmarks' breakdown of an evaluation (wall time, seconds).
   struct Stats {
     int analyses = 0, factorisations = 0, solves = 0;  // a solve with k right-hand sides counts k
+    int reused_orderings = 0;                          // analyses that found their ordering remembered
     double analyse_s = 0.0, factorise_s = 0.0, solve_s = 0.0;
   };
   const Stats& stats() const;

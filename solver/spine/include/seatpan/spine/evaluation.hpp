@@ -68,6 +68,7 @@ struct EvaluationTiming {
   double pressure_s = 0.0;             // static nucleus pressures
   int factorisations = 0, solves = 0;  // of the one Cholesky solver of the pipeline
   double analyse_s = 0.0, factorise_s = 0.0, solve_s = 0.0;
+  bool ordering_reused = false;  // the fill-reducing ordering came from an earlier evaluation's analysis
 };
 
 struct PointTransmissibility {
