@@ -61,8 +61,8 @@ class Cholmod : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, 
 };
 
 // The fill-reducing orderings found so far, by pattern. An ordering is a function of the pattern alone
-// (AMD, METIS and CHOLMOD's choice between them read no values), and the spine's pattern is the same at
-// every angle: a sweep, an optimisation or a service's jobs repeat the same search each evaluation
+// (AMD, nested dissection and CHOLMOD's choice between them read no values), and the spine's pattern is the
+// same at every angle: a sweep, an optimisation or a service's jobs repeat the same search each evaluation
 // (0.09-0.6 s at `default`, docs/performance.md). The memo keys on a hash of the pattern and keeps its
 // full permutation, so a hit gives the factor an uncached analysis would give, bit for bit (test
 // analysis.CholeskyOrdering.*). A hash collision - two patterns of the same size with one key - could only

@@ -53,7 +53,7 @@ TEST(CholeskyOrdering, ASecondAnalysisOfThePatternReusesTheOrderingAndGivesTheSa
     int nx, ny, nz;
     std::vector<std::pair<int, int>> extra;
   };
-  // 3-D, where nested dissection beats AMD, and 2-D with other long-range couplings.
+  // A 3-D and a 2-D grid, each with its own long-range couplings.
   for (const Grid& g : {Grid{14, 12, 10, {{3, 1601}, {17, 999}}}, Grid{61, 53, 1, {{5, 3000}}}}) {
     const SparseMatrix A = grid(g.nx, g.ny, g.nz, g.extra, 1.0);
     const Eigen::VectorXd b = load(A.rows());
