@@ -1,5 +1,7 @@
 #include "seatpan/app/model_evaluator.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,8 +13,8 @@ namespace seatpan::app {
 
 spine::SpineModel build_model(const JobSpec& spec, double angle_deg) {
   if (!std::isfinite(angle_deg) || angle_deg < 0.0 || angle_deg > 40.0)
-    throw std::invalid_argument("invalid field 'angle': " + std::to_string(angle_deg) +
-                                " deg is outside the model's 0..40 deg");
+    throw std::invalid_argument(
+        fmt::format("invalid field 'angle': {:g} deg is outside the model's 0..40 deg", angle_deg));
   if (spec.model != "fe") return spine::build_reference_model(spec.model);  // 1-D: the angle has no effect
   spine::SpineModelSpec s;
   s.occupant = spec.occupant;
