@@ -84,6 +84,7 @@ class OrderingMemo {
     }
     return std::nullopt;
   }
+  std::mutex& search_mutex() { return search_mutex_; }
   void remember(std::uint64_t key, std::vector<int> perm) {
     const std::lock_guard lock(mutex_);
     entries_.push_front({key, std::move(perm)});
@@ -97,7 +98,8 @@ class OrderingMemo {
     std::uint64_t key;
     std::vector<int> perm;
   };
-  std::mutex mutex_;
+  std::mutex mutex_;         // guards entries_
+  std::mutex search_mutex_;  // held through an ordering search (CholeskySolver::analyze)
   std::list<Entry> entries_;
 };
 
@@ -186,19 +188,30 @@ void CholeskySolver::analyze(const Eigen::SparseMatrix<double>& A) {
   if (A.rows() != A.cols()) throw std::invalid_argument("CholeskySolver: matrix is not square");
   const auto t0 = std::chrono::steady_clock::now();
   // (An uncompressed matrix - only ever a test's - skips the memo.)
+  auto& memo = OrderingMemo::instance();
   const std::uint64_t key = A.isCompressed() ? pattern_key(A) : 0;
   std::optional<std::vector<int>> perm;
-  if (A.isCompressed()) perm = OrderingMemo::instance().find(key, A.rows());
+  if (A.isCompressed()) perm = memo.find(key, A.rows());
+  if (!perm) {
+    // One search at a time in the process. METIS, inside CHOLMOD's nested dissection, draws from a
+    // random generator with global state: two searches at once on two workers interleave it and return
+    // different orderings of the same pattern, so the results differ in the last digits (test
+    // CholeskyOrdering.SolversOnSeveralThreadsShareTheMemoAndAgreeBitForBit found it). A thread that waited
+    // here finds what the other one remembered.
+    const std::lock_guard searching(memo.search_mutex());
+    if (A.isCompressed()) perm = memo.find(key, A.rows());
+    if (!perm) {
+      impl_->solver.analyzePattern(A);
+      const cholmod_factor* L = impl_->solver.factor();
+      if (A.isCompressed() && impl_->solver.info() == Eigen::Success && L && L->Perm) {
+        const int* p = static_cast<const int*>(L->Perm);
+        memo.remember(key, std::vector<int>(p, p + L->n));
+      }
+    }
+  }
   if (perm) {
     impl_->solver.analyze_given(A, *perm);
     ++impl_->stats.reused_orderings;
-  } else {
-    impl_->solver.analyzePattern(A);
-    const cholmod_factor* L = impl_->solver.factor();
-    if (A.isCompressed() && impl_->solver.info() == Eigen::Success && L && L->Perm) {
-      const int* p = static_cast<const int*>(L->Perm);
-      OrderingMemo::instance().remember(key, std::vector<int>(p, p + L->n));
-    }
   }
   impl_->stats.analyse_s += seconds_since(t0);
   ++impl_->stats.analyses;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Sparse>
+#include <thread>
 #include <vector>
 
 #include "seatpan/fe/linear_solver.hpp"
@@ -78,6 +79,37 @@ TEST(CholeskyOrdering, ASecondAnalysisOfThePatternReusesTheOrderingAndGivesTheSa
     EXPECT_EQ(second.stats().analyses, 1);
     EXPECT_LT((A2 * second.solve(b) - b).norm(), 1e-10 * b.norm());
   }
+}
+
+TEST(CholeskyOrdering, SolversOnSeveralThreadsShareTheMemoAndAgreeBitForBit) {
+  // A service runs one evaluation per worker thread; they analyse the same pattern at about the same
+  // time. Whichever searches and whichever reuses, every factor is the same one.
+  const SparseMatrix A = grid(13, 11, 9, {{4, 1200}, {30, 777}}, 1.0);
+  const Eigen::VectorXd b = load(A.rows());
+  constexpr int threads = 4;
+  std::vector<Eigen::VectorXd> x(threads);
+  std::vector<int> reused(threads, -1);
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        CholeskySolver s;
+        s.factorize(A, "thread");
+        x[static_cast<std::size_t>(t)] = s.solve(b);
+        reused[static_cast<std::size_t>(t)] = s.stats().reused_orderings;
+      });
+    }
+  }
+  int searches = 0;
+  for (int t = 0; t < threads; ++t) {
+    searches += reused[static_cast<std::size_t>(t)] == 0 ? 1 : 0;
+    ASSERT_EQ(x[static_cast<std::size_t>(t)].size(), A.rows());
+    for (Eigen::Index i = 0; i < A.rows(); ++i) ASSERT_EQ(x[static_cast<std::size_t>(t)][i], x[0][i]) << t;
+  }
+  EXPECT_GE(searches, 1);  // the pattern was new: at least one thread searched
+  CholeskySolver after;
+  after.factorize(A, "after");
+  EXPECT_EQ(after.stats().reused_orderings, 1);
 }
 
 TEST(CholeskyOrdering, AnotherPatternOfTheSameSizeSearchesAgain) {
