@@ -28,8 +28,8 @@ class Cholmod : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, 
     // Try AMD and CHOLMOD's nested dissection, keep the one with the smaller factor. CHOLMOD's default
     // tries METIS only when AMD's fill is poor, and keeps AMD at `default`, where nested dissection has
     // 18 % fewer factor entries and 39 % fewer flops (docs/performance.md, sessions 9-10). The search
-    // costs 0.5 s more there, once per pattern (OrderingMemo); at `coarse` AMD wins, at `fine` it is
-    // what the default's METIS trial cost.
+    // costs 0.5 s more there, once per pattern (OrderingMemo). At `coarse` AMD wins. At `fine`, where the
+    // default strategy ran METIS too, the search takes about as long as before.
     cm.nmethods = 2;
     cm.method[0].ordering = CHOLMOD_AMD;
     cm.method[1].ordering = CHOLMOD_NESDIS;
