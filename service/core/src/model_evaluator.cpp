@@ -69,7 +69,7 @@ optimizer::Metrics ModelEvaluator::evaluate(const optimizer::DesignPoint& point)
 std::string ModelEvaluator::name() const {
   if (spec_.model != "fe") return spec_.model;
   return "fe/" + spec_.mesh + "/" +
-         (spec_.body_mass_kg > 0 ? std::to_string(spec_.body_mass_kg) + "kg" : spec_.occupant) +
+         (spec_.body_mass_kg > 0 ? fmt::format("{:g}kg", spec_.body_mass_kg) : spec_.occupant) +
          (spec_.seat_contact == "rigid" ? "" : "/" + spec_.seat_contact) +
          (spec_.calibration == "none" ? "" : "/" + spec_.calibration);
 }
