@@ -1,5 +1,7 @@
 #include "seatpan/fe/linear_solver.hpp"
 
+#include <fmt/format.h>
+
 #include <omp.h>
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
@@ -263,7 +265,8 @@ void CholeskySolver::factorize(const Eigen::SparseMatrix<double>& A, const std::
       x.cwiseAbs().maxCoeff(&imax);
       at = impl_->describe ? impl_->describe(imax) : "dof " + std::to_string(imax);
     }
-    throw SingularModelError(context + ": matrix is numerically singular (rcond " + std::to_string(rcond) +
+    throw SingularModelError(context + ": matrix is numerically singular (rcond " +
+                             fmt::format("{:.3g}", rcond) +
                              (at.empty() ? std::string(")") : "; free motion at " + at + ")") +
                              " — the model is singular/unstable: unconstrained rigid-body motion or buckling "
                              "prestress");

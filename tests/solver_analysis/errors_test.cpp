@@ -97,3 +97,17 @@ TEST(Errors, NaNCoordinateStopsAssembly) {
   model.mesh.nodes[2].z() = std::nan("");
   EXPECT_THROW(System s(model), ElementError);
 }
+
+TEST(Errors, NumericallySingularMatrixNamesItsRcondAndTheFreeDof) {
+  // Positive pivots, but the stiffest/softest ratio is 1e-14: below the 1e-12 threshold. The message
+  // prints the estimate as a number (it used to read "rcond 0.000000") and names the dof that moves.
+  Eigen::SparseMatrix<double> A(3, 3);
+  A.insert(0, 0) = 1.0;
+  A.insert(1, 1) = 1e-14;
+  A.insert(2, 2) = 1.0;
+  A.makeCompressed();
+  CholeskySolver solver;
+  const auto msg = message_of<SingularModelError>([&] { solver.factorize(A, "test"); });
+  EXPECT_NE(msg.find("numerically singular (rcond 1e-14"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("free motion at dof 1"), std::string::npos) << msg;
+}

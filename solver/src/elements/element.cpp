@@ -1,5 +1,7 @@
 #include "seatpan/fe/elements/element.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace seatpan::fe {
@@ -13,7 +15,7 @@ Voigt ElementStress::mean() const {
     sum += weight[static_cast<std::size_t>(q)] * point[static_cast<std::size_t>(q)];
     w += weight[static_cast<std::size_t>(q)];
   }
-  if (!(w > 0.0)) throw ElementError("ElementStress::mean: integration weights sum to " + std::to_string(w));
+  if (!(w > 0.0)) throw ElementError(fmt::format("ElementStress::mean: integration weights sum to {:g}", w));
   return sum / w;
 }
 

@@ -1,5 +1,7 @@
 #include "seatpan/fe/elements/point_mass.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 
 #include "seatpan/fe/elements/checks.hpp"
@@ -16,8 +18,8 @@ void check_rotary_inertia(const Eigen::Matrix3d& J) {
   const double smallest =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (smallest < -1e-12 * J.cwiseAbs().maxCoeff()) {
-    throw ElementError("PointMass: rotary inertia has a negative principal moment " +
-                       std::to_string(smallest));
+    throw ElementError(
+        fmt::format("PointMass: rotary inertia has a negative principal moment {:g}", smallest));
   }
 }
 
