@@ -121,7 +121,8 @@ TEST(CholeskyOrdering, AnotherPatternOfTheSameSizeSearchesAgain) {
   b.factorize(B, "B");
   EXPECT_EQ(a.stats().reused_orderings, 0);
   EXPECT_EQ(b.stats().reused_orderings, 0);
-  EXPECT_LT((B * b.solve(load(B.rows())) - load(B.rows())).norm(), 1e-10 * load(B.rows()).norm());
+  const Eigen::VectorXd f = load(B.rows());
+  EXPECT_LT((B * b.solve(f) - f).norm(), 1e-10 * f.norm());
 }
 
 TEST(CholeskyOrdering, AnUncompressedMatrixIsAnalysedWithoutTheMemo) {
@@ -129,6 +130,8 @@ TEST(CholeskyOrdering, AnUncompressedMatrixIsAnalysedWithoutTheMemo) {
   A.coeffRef(0, 0) += 1.0;  // still compressed (an existing entry)
   SparseMatrix U = A;
   U.uncompress();
+  CholeskySolver c;
+  c.factorize(A, "compressed");  // the pattern's ordering is now remembered
   CholeskySolver u;
   u.factorize(U, "uncompressed");
   EXPECT_EQ(u.stats().reused_orderings, 0);

@@ -2,8 +2,6 @@
 // the masses, the stabilisation and the boundary conditions.
 #include "seatpan/spine/spine_model.hpp"
 
-#include "seatpan/spine/calibration.hpp"
-
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -15,6 +13,7 @@
 #include "column.hpp"
 #include "rib_cage.hpp"
 #include "seatpan/fe/units.hpp"
+#include "seatpan/spine/calibration.hpp"
 #include "seatpan/spine/mesh_measures.hpp"
 
 namespace seatpan::spine {
