@@ -1,10 +1,12 @@
 // bench_evaluation [LEVEL...] [--angle DEG] [--repeat N] [--no-geometric-stiffness] [--analyse-only]
-// [--static-only] [--eigensolver block-lanczos|lanczos|both]: one
+// [--static-only] [--eigensolver block-lanczos|lanczos|both] [--symmetry half|whole|both]: one
 // evaluation (static preload + prestressed modal + STHT + nucleus pressures) of the FE spine at each mesh
 // level (default: coarse default), printed next to the time of one CHOLMOD factorisation of the same
 // prestressed stiffness K + K_G, and the peak RSS. --analyse-only stops after CHOLMOD's symbolic analysis and
 // prints the size of the factor it predicts (to see whether a level fits in memory before running it).
 // --eigensolver both runs the evaluation with each eigensolver of the modal step, side by side.
+// --symmetry: solve the symmetric half (the default; fe::symmetric_half), the whole model, or each in turn;
+// the reference factorisation is of the K the evaluation solved.
 // --repeat N follows each level's evaluation with N more at angle + 5, + 10, ... deg, as the next
 // evaluations of a sweep or an optimisation run: same pattern (the ordering is remembered), memory that
 // the first one already touched.
@@ -22,6 +24,7 @@
 #include "seatpan/fe/analysis/static_analysis.hpp"
 #include "seatpan/fe/analysis/stress_recovery.hpp"
 #include "seatpan/fe/linear_solver.hpp"
+#include "seatpan/fe/symmetry.hpp"
 #include "seatpan/fe/system.hpp"
 #include "seatpan/spine/evaluation.hpp"
 #include "seatpan/spine/spine_model.hpp"
@@ -39,7 +42,7 @@ double peak_rss_mib() {
 }
 
 void bench(const std::string& level, double angle, bool kg, bool analyse_only, bool static_only,
-           seatpan::fe::Eigensolver eigensolver) {
+           seatpan::fe::Eigensolver eigensolver, bool symmetric) {
   using clock = std::chrono::steady_clock;
   seatpan::spine::SpineModelSpec spec;
   spec.mesh = level;
@@ -47,9 +50,14 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   auto t0 = clock::now();
   const auto model = seatpan::spine::build_spine_model(spec);
   const double t_build = seconds_since(t0);
+  // The model the analyses solve: the symmetric half unless --symmetry whole.
+  std::string why_not;
+  const auto half = symmetric ? seatpan::fe::symmetric_half(model.model, &why_not) : std::nullopt;
+  if (symmetric && !half) fmt::print("{:8s} not symmetric, solved whole: {}\n", level, why_not);
+  const seatpan::fe::Model& solved = half ? half->model : model.model;
 
   if (static_only) {
-    const seatpan::fe::System system(model.model);
+    const seatpan::fe::System system(solved);
     t0 = clock::now();
     const auto pre = seatpan::fe::static_analysis(system);
     const double t_static = seconds_since(t0);
@@ -57,7 +65,7 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
     std::string at;
     for (const auto& d : model.discs) {
       const double p = seatpan::fe::hydrostatic_pressure(
-          seatpan::fe::StressRecovery::set_average(model.model, d.nucleus_set, pre.displacement));
+          seatpan::fe::StressRecovery::set_average(solved, d.nucleus_set, pre.displacement));
       if (d.level == "L4-L5") l45 = p;
       if (p > pmax) pmax = p, at = d.level;
     }
@@ -68,7 +76,7 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
     return;
   }
   if (analyse_only) {
-    const seatpan::fe::System system(model.model);
+    const seatpan::fe::System system(solved);
     const auto K = seatpan::fe::effective_stiffness(system, nullptr);
     seatpan::fe::CholeskySolver chol;
     t0 = clock::now();
@@ -85,11 +93,12 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   seatpan::spine::EvaluationOptions options;
   options.geometric_stiffness = kg;
   options.eigensolver = eigensolver;
+  options.symmetric_half = symmetric;
   const auto r = seatpan::spine::evaluate(model, options);
   const double t_eval = seconds_since(t0);
 
   // The same K the evaluation factorises: elastic + geometric stiffness of the gravity preload.
-  const seatpan::fe::System system(model.model);
+  const seatpan::fe::System system(solved);
   const auto pre = seatpan::fe::static_analysis(system);
   const auto K = seatpan::fe::effective_stiffness(system, kg ? &pre : nullptr);
   seatpan::fe::CholeskySolver chol;
@@ -103,13 +112,14 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   double pmax = 0.0;
   for (const auto& d : r.discs) pmax = std::max(pmax, d.max_mpa);
   fmt::print(
-      "{:8s} {:4.1f} deg  dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported {:7.3f}) "
+      "{:8s} {:4.1f} deg {}  dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported "
+      "{:7.3f}) "
       " "
       "CHOLMOD analyse {:6.3f} s{} + factorise {:6.3f} s  ratio eval/(analyse+factorise) {:6.2f}  "
       "eval/factorise {:6.2f}  factor {:.3e} entries  peak RSS {:8.1f} MiB\n",
-      level, angle, r.dofs, static_cast<long long>(K.nonZeros()), t_build, t_eval, r.elapsed_s, t_analyze,
-      chol.stats().reused_orderings > 0 ? " (ordering reused)" : "", t_factor,
-      t_eval / (t_analyze + t_factor), t_eval / t_factor, chol.factor_nonzeros(), peak_rss_mib());
+      level, angle, r.symmetric_half ? "half " : "whole", r.dofs, static_cast<long long>(K.nonZeros()),
+      t_build, t_eval, r.elapsed_s, t_analyze, chol.stats().reused_orderings > 0 ? " (ordering reused)" : "",
+      t_factor, t_eval / (t_analyze + t_factor), t_eval / t_factor, chol.factor_nonzeros(), peak_rss_mib());
   fmt::print(
       "         f1..f4 {:.3f} {:.3f} {:.3f} {:.3f} Hz  STHT peak {:.4f} at {:.3f} Hz  max disc pressure "
       "{:.4f} "
@@ -135,6 +145,7 @@ int main(int argc, char** argv) {
   bool kg = true;
   bool analyse_only = false, static_only = false;
   std::vector<seatpan::fe::Eigensolver> eigensolvers{seatpan::fe::Eigensolver::block_lanczos};
+  std::vector<bool> symmetries{true};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-geometric-stiffness") {
@@ -156,6 +167,18 @@ int main(int argc, char** argv) {
                    "bench_evaluation: --eigensolver must be block-lanczos, lanczos or both, not '{}'\n", e);
         return 2;
       }
+    } else if (a == "--symmetry" && i + 1 < argc) {
+      const std::string e = argv[++i];
+      if (e == "half") {
+        symmetries = {true};
+      } else if (e == "whole") {
+        symmetries = {false};
+      } else if (e == "both") {
+        symmetries = {true, false};
+      } else {
+        fmt::print(stderr, "bench_evaluation: --symmetry must be half, whole or both, not '{}'\n", e);
+        return 2;
+      }
     } else if (a == "--angle" && i + 1 < argc) {
       angle = std::atof(argv[++i]);
     } else if (a == "--repeat" && i + 1 < argc) {
@@ -175,7 +198,8 @@ int main(int argc, char** argv) {
   try {
     for (const auto& l : levels)
       for (const auto e : eigensolvers)
-        for (int k = 0; k <= repeat; ++k) bench(l, angle + 5.0 * k, kg, analyse_only, static_only, e);
+        for (const bool sym : symmetries)
+          for (int k = 0; k <= repeat; ++k) bench(l, angle + 5.0 * k, kg, analyse_only, static_only, e, sym);
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_evaluation: {}\n", e.what());
     return 1;

@@ -17,10 +17,11 @@ void register_modes(CLI::App& app) {
     app::validate(spec);
     const auto model = app::build_model(spec, o->angle_deg);
     std::size_t dofs = 0;
-    const auto modes = spine::modes(model, *count, &dofs);
+    bool half = false;
+    const auto modes = spine::modes(model, *count, &dofs, true, true, &half);
     if (o->json) {
       nlohmann::json j{{"angle_deg", o->angle_deg}, {"model", o->model}, {"mesh", o->mesh},
-                       {"occupant", o->occupant}, {"dofs", dofs}};
+                       {"occupant", o->occupant},   {"dofs", dofs},      {"symmetric_half", half}};
       nlohmann::json f = nlohmann::json::array(), mx = nlohmann::json::array(), mz = nlohmann::json::array();
       for (const auto& m : modes) {
         f.push_back(m.frequency_hz);
@@ -33,11 +34,12 @@ void register_modes(CLI::App& app) {
       print_json(j);
       return;
     }
-    fmt::print("{} at {:.1f} deg, {} dofs\n", model.description, o->angle_deg, dofs);
+    fmt::print("{} at {:.1f} deg, {} free dofs solved{}\n", model.description, o->angle_deg, dofs,
+               half ? " (the symmetric half)" : "");
     fmt::print("{:>4} {:>12} {:>16} {:>16}\n", "mode", "f [Hz]", "m_eff,x [kg]", "m_eff,z [kg]");
     for (std::size_t i = 0; i < modes.size(); ++i)
-      fmt::print("{:>4} {:>12.4f} {:>16.3f} {:>16.3f}\n", i + 1, modes[i].frequency_hz, modes[i].effective_mass_x_kg,
-                 modes[i].effective_mass_z_kg);
+      fmt::print("{:>4} {:>12.4f} {:>16.3f} {:>16.3f}\n", i + 1, modes[i].frequency_hz,
+                 modes[i].effective_mass_x_kg, modes[i].effective_mass_z_kg);
   });
 }
 

@@ -28,6 +28,7 @@ void register_stht(CLI::App& app) {
                   {"model", o->model},
                   {"mesh", o->mesh},
                   {"dofs", r.dofs},
+                  {"symmetric_half", r.symmetric_half},
                   {"frequency_hz", r.frequency_hz},
                   {"stht", r.stht},
                   {"phase_deg", r.phase_deg},

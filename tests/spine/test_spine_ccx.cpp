@@ -9,7 +9,8 @@
 // is the model as built: membranes with fibre orientations, rigid bodies with rotary inertia (written as
 // six satellite masses), the facet and C1-C2 shear springs between coincident joint nodes on rigid
 // bone patches (SPRINGA to a tied extra node), C1-C2 axial springs along their node axes, ground
-// springs, the sagittal constraint. Unprestressed (no K_G), as ccx's plain *FREQUENCY step.
+// springs, the sagittal constraint. Unprestressed (no K_G), as ccx's plain *FREQUENCY step. The symmetric
+// half that the evaluation solves is compared with the same whole deck.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "seatpan/fe/analysis/modal_analysis.hpp"
 #include "seatpan/fe/io/ccx_runner.hpp"
 #include "seatpan/fe/io/inp_writer.hpp"
+#include "seatpan/fe/symmetry.hpp"
 #include "seatpan/spine/spine_model.hpp"
 
 namespace seatpan::spine {
@@ -54,6 +56,12 @@ void compare_coarse_spine_with_ccx(const std::string& seat_contact, const std::s
   fe::ModalOptions options;
   options.count = kModes;
   const auto ours = fe::ModalAnalysis(model).solve(options);
+  // The evaluation solves the symmetric half (fe::symmetric_half): its modes are the whole model's
+  // symmetric ones, so ccx's whole deck also checks that no antisymmetric mode lies among the lowest 10.
+  std::string why;
+  const auto half = fe::symmetric_half(model, &why);
+  ASSERT_TRUE(half) << why;
+  const auto ours_half = fe::ModalAnalysis(half->model).solve(options);
 
   std::ostringstream deck;
   fe::io::write_inp(deck, model, {"seatpan coarse spine, CalculiX cross-check", kModes, false});
@@ -63,12 +71,18 @@ void compare_coarse_spine_with_ccx(const std::string& seat_contact, const std::s
 
   ASSERT_GE(ours.frequencies_hz.size(), static_cast<std::size_t>(kModes));
   ASSERT_GE(theirs.frequencies_hz.size(), static_cast<std::size_t>(kModes));
-  std::cout << fmt::format("{:>5} {:>14} {:>14} {:>10}\n", "mode", "seatpan (Hz)", "ccx (Hz)", "diff (%)");
+  ASSERT_GE(ours_half.frequencies_hz.size(), static_cast<std::size_t>(kModes));
+  std::cout << fmt::format("{:>5} {:>14} {:>18} {:>14} {:>10}\n", "mode", "seatpan (Hz)", "seatpan half (Hz)",
+                           "ccx (Hz)", "diff (%)");
   for (int i = 0; i < kModes; ++i) {
     const double a = ours.frequencies_hz[static_cast<std::size_t>(i)];
+    const double h = ours_half.frequencies_hz[static_cast<std::size_t>(i)];
     const double b = theirs.frequencies_hz[static_cast<std::size_t>(i)];
-    std::cout << fmt::format("{:>5} {:>14.6f} {:>14.6f} {:>10.2e}\n", i + 1, a, b, 100 * (a - b) / b);
+    std::cout << fmt::format("{:>5} {:>14.6f} {:>18.6f} {:>14.6f} {:>10.2e}\n", i + 1, a, h, b,
+                             100 * (a - b) / b);
     EXPECT_NEAR(a, b, 0.005 * b) << "mode " << i + 1;
+    EXPECT_NEAR(h, b, 0.005 * b) << "mode " << i + 1 << " of the half";
+    EXPECT_NEAR(h, a, 1e-8 * a) << "mode " << i + 1 << ": the half against the whole";
   }
 }
 

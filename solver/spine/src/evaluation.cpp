@@ -71,14 +71,14 @@ class HarmonicRunner {
     auto o = base_;
     o.frequencies_hz = f;
     const auto r = direct_ ? analysis_.solve_direct(o, pm_.prestress()) : modal_->solve(f);
-    if (supported_mass_kg) *supported_mass_kg = r.supported_mass / fe::units::kg;
+    if (supported_mass_kg) *supported_mass_kg = pm_.mass_factor * r.supported_mass / fe::units::kg;
     std::vector<Sample> out(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
       out[i].f = f[i];
       out[i].t = r.node_acceleration.at(0).at(i)(2) / base_.base_acceleration;
       for (std::size_t p = 1; p < base_.nodes.size(); ++p)
         out[i].points.push_back(r.node_acceleration.at(p).at(i)(2) / base_.base_acceleration);
-      out[i].mass = r.base_reaction.at(i) / base_.base_acceleration / fe::units::kg;
+      out[i].mass = pm_.mass_factor * r.base_reaction.at(i) / base_.base_acceleration / fe::units::kg;
       for (const auto& p : r.set_pressure) out[i].pressure_amp.push_back(std::abs(p.at(i)));
     }
     return out;
@@ -173,7 +173,8 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   const double cutoff_hz = options.mode_cutoff * options.fmax_hz;
   // The optional viscera column adds two in-plane dofs per node, all of their modes below 40 Hz.
   int count = std::max(options.modes, 24) + 2 * static_cast<int>(model.viscera_nodes.size());
-  auto pm = detail::prestressed_modes(model, count, options.geometric_stiffness, options.eigensolver);
+  auto pm = detail::prestressed_modes(model, count, options.geometric_stiffness, options.eigensolver,
+                                      options.symmetric_half);
   while (!pm.modal.frequencies_hz.empty() && pm.modal.frequencies_hz.back() < cutoff_hz &&
          static_cast<std::size_t>(count) < pm.system->size()) {
     count *= 2;
@@ -182,7 +183,8 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   EvaluationResult res;
   res.prestressed = pm.prestressed;
   res.dofs = pm.system->size();
-  res.modes = detail::mode_table(pm.modal);
+  res.symmetric_half = pm.mass_factor != 1.0;
+  res.modes = detail::mode_table(pm.modal, pm.mass_factor);
   if (res.modes.size() > static_cast<std::size_t>(options.modes))
     res.modes.resize(static_cast<std::size_t>(options.modes));
   res.timing.system_s = pm.system_s;
@@ -271,7 +273,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
     p.level = model.discs[d].level;
     // Only the nucleus elements: a StressRecovery of the whole model would recompute every element.
     p.static_mpa = pm.preload ? fe::hydrostatic_pressure(fe::StressRecovery::set_average(
-                                    model.model, model.discs[d].nucleus_set, pm.preload->displacement))
+                                    *pm.model, model.discs[d].nucleus_set, pm.preload->displacement))
                               : 0.0;
     for (const auto& s : samples) p.dynamic_mpa = std::max(p.dynamic_mpa, s.pressure_amp.at(d));
     p.max_mpa = p.static_mpa + p.dynamic_mpa;

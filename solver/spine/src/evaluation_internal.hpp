@@ -12,6 +12,10 @@ namespace seatpan::spine::detail {
 
 // The assembled system, the gravity preload (when the model has gravity) and the prestressed modes.
 struct PrestressedModes {
+  // The model the system was built from: the spine's own, or its symmetric half (then `mass_factor` = 2:
+  // the half carries half of every mass, reaction and effective mass of the whole body).
+  std::shared_ptr<const fe::Model> model;
+  double mass_factor = 1.0;
   std::shared_ptr<const fe::System> system;
   std::optional<fe::StaticResult> preload;
   fe::ModalResult modal;
@@ -22,10 +26,11 @@ struct PrestressedModes {
 };
 
 PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
-                                   fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos);
+                                   fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos,
+                                   bool symmetric_half = true);
 // The modal step again with another mode count, on the same system, preload and solver (a null solver:
 // ModalAnalysis makes its own). modal_s accumulates.
 void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySolver> solver);
-std::vector<ModeInfo> mode_table(const fe::ModalResult& modal);
+std::vector<ModeInfo> mode_table(const fe::ModalResult& modal, double mass_factor);
 
 }  // namespace seatpan::spine::detail

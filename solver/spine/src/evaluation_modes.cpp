@@ -6,6 +6,7 @@
 
 #include "evaluation_internal.hpp"
 #include "seatpan/fe/linear_solver.hpp"
+#include "seatpan/fe/symmetry.hpp"
 #include "seatpan/fe/units.hpp"
 
 namespace seatpan::spine {
@@ -18,13 +19,25 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
-                                   fe::Eigensolver eigensolver) {
+                                   fe::Eigensolver eigensolver, bool symmetric_half) {
   if (count < 1)
     throw std::invalid_argument(fmt::format("evaluation: mode count {} must be at least 1", count));
   PrestressedModes out;
   out.eigensolver = eigensolver;
   auto t0 = std::chrono::steady_clock::now();
-  out.system = std::make_shared<const fe::System>(model.model);
+  // The spine is its own mirror image about the sagittal plane, and so are gravity and the seat motion:
+  // the half y >= 0 gives the same response (fe::symmetric_half checks the mesh; not for an asymmetric
+  // or planar model, which is solved whole).
+  std::optional<fe::SymmetricHalf> half;
+  if (symmetric_half) half = fe::symmetric_half(model.model);
+  if (half) {
+    out.model = std::make_shared<const fe::Model>(std::move(half->model));
+    out.mass_factor = 2.0;
+  } else {
+    // Not owned: the SpineModel outlives the evaluation.
+    out.model = std::shared_ptr<const fe::Model>(&model.model, [](const fe::Model*) {});
+  }
+  out.system = std::make_shared<const fe::System>(*out.model);
   out.system_s = seconds_since(t0);
   // One solver for the whole pipeline: K (static) and K + K_G - σM (shift-invert) live on one pattern, so
   // they share one symbolic analysis and one factor allocation; the harmonic residual correction reuses
@@ -53,22 +66,25 @@ void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySo
   pm.modal_s += seconds_since(t0);
 }
 
-std::vector<ModeInfo> mode_table(const fe::ModalResult& modal) {
+std::vector<ModeInfo> mode_table(const fe::ModalResult& modal, double mass_factor) {
   std::vector<ModeInfo> out;
   for (std::size_t i = 0; i < modal.frequencies_hz.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(i);
-    out.push_back(ModeInfo{modal.frequencies_hz[i], modal.effective_mass(r, 0) / fe::units::kg,
-                           modal.effective_mass(r, 2) / fe::units::kg});
+    out.push_back(ModeInfo{modal.frequencies_hz[i], mass_factor * modal.effective_mass(r, 0) / fe::units::kg,
+                           mass_factor * modal.effective_mass(r, 2) / fe::units::kg});
   }
   return out;
 }
 
 }  // namespace detail
 
-std::vector<ModeInfo> modes(const SpineModel& model, int count, std::size_t* dofs, bool geometric_stiffness) {
-  const auto pm = detail::prestressed_modes(model, count, geometric_stiffness);
+std::vector<ModeInfo> modes(const SpineModel& model, int count, std::size_t* dofs, bool geometric_stiffness,
+                            bool symmetric_half, bool* solved_half) {
+  const auto pm = detail::prestressed_modes(model, count, geometric_stiffness, fe::Eigensolver::block_lanczos,
+                                            symmetric_half);
   if (dofs) *dofs = pm.system->size();
-  return detail::mode_table(pm.modal);
+  if (solved_half) *solved_half = pm.mass_factor != 1.0;
+  return detail::mode_table(pm.modal, pm.mass_factor);
 }
 
 }  // namespace seatpan::spine

@@ -42,6 +42,13 @@ struct EvaluationOptions {
   // body, seat_contact = tissue). A diagnostic of where along the body the vertical motion is gained or
   // lost (docs/validation.md 3c); extra output rows of the same harmonic solve.
   std::vector<std::string> transmissibility_at;
+  // Solve the half y >= 0 of a model that is mirror-symmetric about its sagittal plane y = 0
+  // (fe::symmetric_half): the same results (the seat motion and gravity are symmetric, and the spine's
+  // modes below 40 Hz are all symmetric: docs/validation.md §1), about half the dofs and a quarter of the
+  // factor. A model that is not symmetric (or lies on the plane, like the lumped models) is solved whole;
+  // EvaluationResult::symmetric_half says which. false: always the whole model (the reference the tests
+  // compare with).
+  bool symmetric_half = true;
 };
 
 struct DiscPressure {
@@ -99,6 +106,9 @@ struct EvaluationResult {
   std::string eigensolver;      // what computed the modes (fe::ModalResult::eigensolver)
   double damping_ratio = 0.0;   // modal damping ratio used by "modal"; 0 for "direct" (dashpots only)
   bool prestressed = false;     // K_G of the gravity preload was in the modal/harmonic stiffness
+  // The half y >= 0 was solved (EvaluationOptions::symmetric_half); `dofs` are then the half's. Masses
+  // (effective, apparent, static) are reported for the whole body either way.
+  bool symmetric_half = false;
 };
 
 // Harmonic building blocks, exposed for tests and benchmarks.
@@ -112,8 +122,10 @@ std::vector<double> frequency_grid(double fmin_hz, double fmax_hz, int points,
 double default_damping_ratio();
 
 EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& options);
-// Modal analysis only (for `seatpan modes`): prestressed by the same gravity preload.
+// Modal analysis only (for `seatpan modes`): prestressed by the same gravity preload. *dofs: the free dofs
+// solved; *solved_half: whether that was the symmetric half (EvaluationOptions::symmetric_half).
 std::vector<ModeInfo> modes(const SpineModel& model, int count, std::size_t* dofs = nullptr,
-                            bool geometric_stiffness = true);
+                            bool geometric_stiffness = true, bool symmetric_half = true,
+                            bool* solved_half = nullptr);
 
 }  // namespace seatpan::spine

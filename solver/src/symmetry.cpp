@@ -1,0 +1,324 @@
+#include "seatpan/fe/symmetry.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace seatpan::fe {
+namespace {
+
+enum class Side : std::int8_t { Mirror = -1, Plane = 0, Kept = 1 };
+
+// Coordinates rounded to a grid of the plane tolerance, to find a node's mirror by hashing.
+using Key = std::array<std::int64_t, 3>;
+
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (auto v : k) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// An element up to the order of its nodes: type, material and the sorted node list (padded with -1).
+using ElementKey = std::array<std::int32_t, 10>;
+
+struct ElementKeyHash {
+  std::size_t operator()(const ElementKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (auto v : k) h = (h ^ static_cast<std::size_t>(static_cast<std::uint32_t>(v))) * 1099511628211ull;
+    return h;
+  }
+};
+
+ElementKey element_key(const ElementBlock& b, std::span<const std::int32_t> nodes) {
+  ElementKey k;
+  k.fill(-1);
+  k[0] = static_cast<std::int32_t>(b.type);
+  k[1] = b.material;
+  std::copy(nodes.begin(), nodes.end(), k.begin() + 2);
+  std::sort(k.begin() + 2, k.begin() + 2 + static_cast<std::ptrdiff_t>(nodes.size()));
+  return k;
+}
+
+bool is_solid(ElementType t) { return t == ElementType::Hex8 || t == ElementType::Tet4; }
+
+// What a plane element keeps: half of everything its section gives it (the other half belongs to the
+// mirror side). Strains and directions are intensive and stay.
+Section halved(Section s) {
+  s.thickness *= 0.5;
+  s.area *= 0.5;
+  s.stiffness *= 0.5;
+  s.damping *= 0.5;
+  s.mass *= 0.5;
+  s.rotary_inertia *= 0.5;
+  return s;
+}
+
+std::optional<SymmetricHalf> fail(std::string* why_not, std::string why) {
+  if (why_not) *why_not = std::move(why);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why_not) {
+  const auto& nodes = whole.mesh.nodes;
+  if (nodes.empty()) return fail(why_not, "the model has no nodes");
+  Vec3 lo = nodes.front(), hi = nodes.front();
+  for (const auto& x : nodes) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  const double tol = 1e-9 * std::max(extent, 1.0);
+
+  std::vector<Side> side(nodes.size());
+  std::unordered_map<Key, std::vector<std::int32_t>, KeyHash> by_position;
+  const auto key = [tol](const Vec3& x) {
+    return Key{std::llround(x(0) / tol), std::llround(x(1) / tol), std::llround(x(2) / tol)};
+  };
+  SymmetricHalf out;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double y = nodes[i](1);
+    side[i] = y > tol ? Side::Kept : y < -tol ? Side::Mirror : Side::Plane;
+    if (side[i] == Side::Mirror) by_position[key(nodes[i])].push_back(static_cast<std::int32_t>(i));
+    if (side[i] == Side::Plane) ++out.plane_nodes;
+    if (side[i] == Side::Mirror) ++out.mirror_nodes;
+  }
+  if (out.plane_nodes == nodes.size()) return fail(why_not, "every node lies on the plane y = 0");
+
+  // Coincident nodes (the two sides of a facet articulation, a reference node on a mesh node) are told
+  // apart by the blocks of the elements they belong to, which the mirror keeps.
+  std::vector<std::vector<std::int32_t>> blocks_of(nodes.size());
+  for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b)
+    for (auto n : whole.mesh.blocks[b].connectivity) {
+      auto& l = blocks_of[static_cast<std::size_t>(n)];
+      if (l.empty() || l.back() != static_cast<std::int32_t>(b)) l.push_back(static_cast<std::int32_t>(b));
+    }
+  const auto no_mirror = [&](std::size_t i, const char* why) {
+    return fail(why_not, fmt::format("node {} at ({:g}, {:g}, {:g}) mm has {} mirror node", i, nodes[i](0),
+                                     nodes[i](1), nodes[i](2), why));
+  };
+
+  // Rigid-coupling reference nodes are matched through their couplings below (the two reference nodes
+  // of a facet articulation coincide, and so do the blocks they belong to).
+  std::vector<bool> reference(nodes.size(), false);
+  for (const auto& rc : whole.rigid) {
+    const auto r = static_cast<std::size_t>(rc.reference_node);
+    if (r >= nodes.size())
+      return fail(why_not, fmt::format("rigid coupling '{}': reference node {} does not exist", rc.name, r));
+    reference[r] = true;
+  }
+  // mirror[i]: the node at (x, -y, z) of node i (itself on the plane). Rounding can put the mirror's key
+  // one grid step away, so the neighbouring keys are searched too.
+  std::vector<std::int32_t> mirror(nodes.size(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (side[i] == Side::Plane) mirror[i] = static_cast<std::int32_t>(i);
+    if (side[i] != Side::Kept || reference[i]) continue;
+    const Vec3 m(nodes[i](0), -nodes[i](1), nodes[i](2));
+    const Key k = key(m);
+    std::vector<std::int32_t> found;
+    for (int d = 0; d < 27; ++d) {
+      const auto it = by_position.find(Key{k[0] + d % 3 - 1, k[1] + (d / 3) % 3 - 1, k[2] + d / 9 - 1});
+      if (it == by_position.end()) continue;
+      for (auto c : it->second) {
+        const auto ci = static_cast<std::size_t>(c);
+        if (!reference[ci] && (nodes[ci] - m).norm() <= tol && blocks_of[ci] == blocks_of[i])
+          found.push_back(c);
+      }
+    }
+    if (found.empty()) return no_mirror(i, "no");
+    if (found.size() > 1) return no_mirror(i, "more than one (coincident nodes of the same blocks)");
+    const auto mi = static_cast<std::size_t>(found.front());
+    if (mirror[mi] >= 0) return no_mirror(i, "the same");
+    mirror[i] = found.front();
+    mirror[mi] = static_cast<std::int32_t>(i);
+  }
+  // A coupling off the plane maps onto the coupling whose slaves are the mirror images of its slaves; one
+  // on the plane onto itself.
+  std::map<std::vector<std::int32_t>, std::size_t> coupling_by_slaves;
+  std::vector<std::vector<std::int32_t>> slaves(whole.rigid.size());
+  for (std::size_t c = 0; c < whole.rigid.size(); ++c) {
+    const auto& rc = whole.rigid[c];
+    const auto set = whole.mesh.node_sets.find(rc.node_set);
+    if (set == whole.mesh.node_sets.end())
+      return fail(why_not, fmt::format("rigid coupling '{}': unknown node set '{}'", rc.name, rc.node_set));
+    for (auto n : set->second)
+      if (n != rc.reference_node) {
+        if (n < 0 || static_cast<std::size_t>(n) >= nodes.size() || reference[static_cast<std::size_t>(n)])
+          return fail(why_not,
+                      fmt::format("rigid coupling '{}': slave node {} is not a mesh node", rc.name, n));
+        slaves[c].push_back(n);
+      }
+    std::sort(slaves[c].begin(), slaves[c].end());
+    if (side[static_cast<std::size_t>(rc.reference_node)] == Side::Mirror) coupling_by_slaves[slaves[c]] = c;
+  }
+  for (std::size_t c = 0; c < whole.rigid.size(); ++c) {
+    const auto& rc = whole.rigid[c];
+    const auto r = static_cast<std::size_t>(rc.reference_node);
+    if (side[r] == Side::Mirror) continue;
+    std::vector<std::int32_t> image;
+    for (auto n : slaves[c]) {
+      if (mirror[static_cast<std::size_t>(n)] < 0) return no_mirror(static_cast<std::size_t>(n), "no");
+      image.push_back(mirror[static_cast<std::size_t>(n)]);
+    }
+    std::sort(image.begin(), image.end());
+    if (side[r] == Side::Plane) {
+      if (image != slaves[c])
+        return fail(why_not,
+                    fmt::format("rigid coupling '{}' lies on the plane but its slaves are not their own "
+                                "mirror image",
+                                rc.name));
+      continue;
+    }
+    const auto twin = coupling_by_slaves.find(image);
+    if (twin == coupling_by_slaves.end()) return no_mirror(r, "no coupling with mirrored slaves, so no");
+    const auto t = static_cast<std::size_t>(whole.rigid[twin->second].reference_node);
+    if ((nodes[t] - Vec3(nodes[r](0), -nodes[r](1), nodes[r](2))).norm() > tol || mirror[t] >= 0)
+      return no_mirror(r, "no");
+    mirror[r] = static_cast<std::int32_t>(t);
+    mirror[t] = static_cast<std::int32_t>(r);
+  }
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (side[i] == Side::Mirror && mirror[i] < 0) return no_mirror(i, "no");
+
+  // Classify the elements; every kept one must have its mirror image among the dropped ones.
+  std::unordered_set<ElementKey, ElementKeyHash> dropped;
+  std::vector<std::vector<Side>> where(whole.mesh.blocks.size());
+  for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
+    const auto& block = whole.mesh.blocks[b];
+    where[b].resize(block.size());
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      int minus = 0, plus = 0;
+      for (auto n : block.element(e)) {
+        minus += side[static_cast<std::size_t>(n)] == Side::Mirror;
+        plus += side[static_cast<std::size_t>(n)] == Side::Kept;
+      }
+      if (minus > 0 && plus > 0)
+        return fail(why_not,
+                    fmt::format("element {} of block '{}' has nodes on both sides of y = 0 (the mesh "
+                                "is not split at the plane)",
+                                e, block.name));
+      if (minus > 0) {
+        where[b][e] = Side::Mirror;
+        dropped.insert(element_key(block, block.element(e)));
+      } else if (plus > 0) {
+        where[b][e] = Side::Kept;
+      } else {
+        if (is_solid(block.type))
+          return fail(why_not, fmt::format("element {} of block '{}' is a solid with every node on the plane",
+                                           e, block.name));
+        where[b][e] = Side::Plane;
+      }
+    }
+  }
+  std::unordered_set<ElementKey, ElementKeyHash> kept_keys;
+  for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
+    const auto& block = whole.mesh.blocks[b];
+    for (std::size_t e = 0; e < block.size(); ++e)
+      if (where[b][e] == Side::Kept) kept_keys.insert(element_key(block, block.element(e)));
+  }
+  for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
+    const auto& block = whole.mesh.blocks[b];
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      if (where[b][e] == Side::Plane) continue;
+      std::array<std::int32_t, 8> m{};
+      const auto el = block.element(e);
+      for (std::size_t i = 0; i < el.size(); ++i) m[i] = mirror[static_cast<std::size_t>(el[i])];
+      const auto& other = where[b][e] == Side::Kept ? dropped : kept_keys;
+      if (!other.contains(element_key(block, {m.data(), el.size()})))
+        return fail(why_not, fmt::format("element {} of block '{}' has no mirror element", e, block.name));
+    }
+  }
+
+  // Rigid couplings: one off the plane keeps its side (its twin is dropped); one on the plane keeps its
+  // slaves on y >= 0, which follow its in-plane motion.
+  Model& half = out.model;
+  half.gravity = whole.gravity;
+  half.fixed = whole.fixed;
+  half.mesh.nodes = whole.mesh.nodes;
+  half.mesh.materials = whole.mesh.materials;
+  half.mesh.node_sets = whole.mesh.node_sets;
+  std::vector<bool> slave(nodes.size(), false);
+  for (const auto& rc : whole.rigid) {
+    const auto r = static_cast<std::size_t>(rc.reference_node);
+    const auto set = whole.mesh.node_sets.find(rc.node_set);
+    for (auto s : set->second)
+      if (s != rc.reference_node && side[r] != Side::Plane && side[static_cast<std::size_t>(s)] != side[r])
+        return fail(why_not, fmt::format("rigid coupling '{}' has its reference node off the plane and slave "
+                                         "node {} not on the reference's side",
+                                         rc.name, s));
+    if (side[r] == Side::Mirror) continue;
+    half.rigid.push_back(rc);
+    auto& kept = half.mesh.node_sets[rc.node_set];
+    std::erase_if(kept, [&](std::int32_t n) { return side[static_cast<std::size_t>(n)] == Side::Mirror; });
+    for (auto s : kept)
+      if (s != rc.reference_node) slave[static_cast<std::size_t>(s)] = true;
+  }
+
+  // Blocks: the same blocks at the same indices without their mirror-side elements (so that the block
+  // number of a surviving element stays valid), then one block of halved plane elements per block that
+  // has any.
+  const auto blocks = whole.mesh.blocks.size();
+  std::vector<ElementBlock> planes;
+  std::vector<std::vector<ElementRef>> new_ref(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto& block = whole.mesh.blocks[b];
+    ElementBlock kept = block, on_plane = block;
+    kept.connectivity.clear();
+    on_plane.connectivity.clear();
+    on_plane.name += "/on_plane";
+    on_plane.section = halved(block.section);
+    const auto plane_index = static_cast<std::int32_t>(blocks + planes.size());
+    new_ref[b].assign(block.size(), ElementRef{-1, -1});
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      const auto el = block.element(e);
+      if (where[b][e] == Side::Kept) {
+        new_ref[b][e] = {static_cast<std::int32_t>(b), static_cast<std::int32_t>(kept.size())};
+        kept.connectivity.insert(kept.connectivity.end(), el.begin(), el.end());
+      } else if (where[b][e] == Side::Plane) {
+        new_ref[b][e] = {plane_index, static_cast<std::int32_t>(on_plane.size())};
+        on_plane.connectivity.insert(on_plane.connectivity.end(), el.begin(), el.end());
+      } else {
+        ++out.dropped_elements;
+      }
+    }
+    half.mesh.blocks.push_back(std::move(kept));
+    if (!on_plane.connectivity.empty()) {
+      out.halved_elements += on_plane.size();
+      planes.push_back(std::move(on_plane));
+    }
+  }
+  for (auto& p : planes) half.mesh.blocks.push_back(std::move(p));
+  for (const auto& [name, refs] : whole.mesh.element_sets) {
+    auto& kept = half.mesh.element_sets[name];
+    for (const auto& r : refs) {
+      const auto b = static_cast<std::size_t>(r.block), e = static_cast<std::size_t>(r.element);
+      if (r.block < 0 || b >= blocks || r.element < 0 || e >= new_ref[b].size())
+        return fail(why_not,
+                    fmt::format("element set '{}' names element {} of block {}, which does not exist", name,
+                                r.element, r.block));
+      if (new_ref[b][e].block >= 0) kept.push_back(new_ref[b][e]);
+    }
+  }
+
+  // The symmetry conditions on the plane (slaves follow their reference), and the empty mirror side fixed.
+  std::vector<std::int32_t> plane, mirror_side;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (side[i] == Side::Plane && !slave[i]) plane.push_back(static_cast<std::int32_t>(i));
+    if (side[i] == Side::Mirror) mirror_side.push_back(static_cast<std::int32_t>(i));
+  }
+  half.mesh.node_sets["symmetry/plane"] = std::move(plane);
+  half.mesh.node_sets["symmetry/mirror_side"] = std::move(mirror_side);
+  half.fixed.push_back({"symmetry/plane", {false, true, false, true, false, true}});
+  half.fixed.push_back({"symmetry/mirror_side", {true, true, true, true, true, true}});
+  return out;
+}
+
+}  // namespace seatpan::fe
