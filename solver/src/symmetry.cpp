@@ -6,35 +6,17 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace seatpan::fe {
 namespace {
 
 enum class Side : std::int8_t { Mirror = -1, Plane = 0, Kept = 1 };
 
-// Coordinates rounded to a grid of the plane tolerance, to find a node's mirror by hashing.
+// Coordinates rounded to a grid of the plane tolerance, to find a node's mirror by binary search.
 using Key = std::array<std::int64_t, 3>;
-
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
-    return h;
-  }
-};
 
 // An element up to the order of its nodes: type, material and the sorted node list (padded with -1).
 using ElementKey = std::array<std::int32_t, 10>;
-
-struct ElementKeyHash {
-  std::size_t operator()(const ElementKey& k) const {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ static_cast<std::size_t>(static_cast<std::uint32_t>(v))) * 1099511628211ull;
-    return h;
-  }
-};
 
 ElementKey element_key(const ElementBlock& b, std::span<const std::int32_t> nodes) {
   ElementKey k;
@@ -79,7 +61,7 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
   const double tol = 1e-9 * std::max(extent, 1.0);
 
   std::vector<Side> side(nodes.size());
-  std::unordered_map<Key, std::vector<std::int32_t>, KeyHash> by_position;
+  std::vector<std::pair<Key, std::int32_t>> by_position;  // the mirror side's nodes, sorted by position
   const auto key = [tol](const Vec3& x) {
     return Key{std::llround(x(0) / tol), std::llround(x(1) / tol), std::llround(x(2) / tol)};
   };
@@ -87,19 +69,24 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const double y = nodes[i](1);
     side[i] = y > tol ? Side::Kept : y < -tol ? Side::Mirror : Side::Plane;
-    if (side[i] == Side::Mirror) by_position[key(nodes[i])].push_back(static_cast<std::int32_t>(i));
+    if (side[i] == Side::Mirror) by_position.emplace_back(key(nodes[i]), static_cast<std::int32_t>(i));
     if (side[i] == Side::Plane) ++out.plane_nodes;
     if (side[i] == Side::Mirror) ++out.mirror_nodes;
   }
   if (out.plane_nodes == nodes.size()) return fail(why_not, "every node lies on the plane y = 0");
+  std::sort(by_position.begin(), by_position.end());
 
   // Coincident nodes (the two sides of a facet articulation, a reference node on a mesh node) are told
-  // apart by the blocks of the elements they belong to, which the mirror keeps.
-  std::vector<std::vector<std::int32_t>> blocks_of(nodes.size());
+  // apart by the blocks of the elements they belong to, which the mirror keeps: a hash of the node's
+  // block numbers in ascending order (blocks are visited in order, so each enters once).
+  std::vector<std::uint64_t> blocks_of(nodes.size(), 1469598103934665603ull);
+  std::vector<std::int32_t> last_block(nodes.size(), -1);
   for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b)
     for (auto n : whole.mesh.blocks[b].connectivity) {
-      auto& l = blocks_of[static_cast<std::size_t>(n)];
-      if (l.empty() || l.back() != static_cast<std::int32_t>(b)) l.push_back(static_cast<std::int32_t>(b));
+      const auto ni = static_cast<std::size_t>(n);
+      if (last_block[ni] == static_cast<std::int32_t>(b)) continue;
+      last_block[ni] = static_cast<std::int32_t>(b);
+      blocks_of[ni] = (blocks_of[ni] ^ (b + 1)) * 1099511628211ull;
     }
   const auto no_mirror = [&](std::size_t i, const char* why) {
     return fail(why_not, fmt::format("node {} at ({:g}, {:g}, {:g}) mm has {} mirror node", i, nodes[i](0),
@@ -124,15 +111,17 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
     const Vec3 m(nodes[i](0), -nodes[i](1), nodes[i](2));
     const Key k = key(m);
     std::vector<std::int32_t> found;
-    for (int d = 0; d < 27; ++d) {
-      const auto it = by_position.find(Key{k[0] + d % 3 - 1, k[1] + (d / 3) % 3 - 1, k[2] + d / 9 - 1});
-      if (it == by_position.end()) continue;
-      for (auto c : it->second) {
-        const auto ci = static_cast<std::size_t>(c);
+    const auto look = [&](const Key& at) {
+      auto it = std::lower_bound(by_position.begin(), by_position.end(), std::pair{at, std::int32_t{-1}});
+      for (; it != by_position.end() && it->first == at; ++it) {
+        const auto ci = static_cast<std::size_t>(it->second);
         if (!reference[ci] && (nodes[ci] - m).norm() <= tol && blocks_of[ci] == blocks_of[i])
-          found.push_back(c);
+          found.push_back(it->second);
       }
-    }
+    };
+    look(k);
+    for (int d = 0; d < 27 && found.empty(); ++d)
+      if (d != 13) look(Key{k[0] + d % 3 - 1, k[1] + (d / 3) % 3 - 1, k[2] + d / 9 - 1});
     if (found.empty()) return no_mirror(i, "no");
     if (found.size() > 1) return no_mirror(i, "more than one (coincident nodes of the same blocks)");
     const auto mi = static_cast<std::size_t>(found.front());
@@ -189,7 +178,7 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
     if (side[i] == Side::Mirror && mirror[i] < 0) return no_mirror(i, "no");
 
   // Classify the elements; every kept one must have its mirror image among the dropped ones.
-  std::unordered_set<ElementKey, ElementKeyHash> dropped;
+  std::vector<ElementKey> dropped, kept_keys;  // sorted below, for binary search
   std::vector<std::vector<Side>> where(whole.mesh.blocks.size());
   for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
     const auto& block = whole.mesh.blocks[b];
@@ -207,9 +196,10 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
                                 e, block.name));
       if (minus > 0) {
         where[b][e] = Side::Mirror;
-        dropped.insert(element_key(block, block.element(e)));
+        dropped.push_back(element_key(block, block.element(e)));
       } else if (plus > 0) {
         where[b][e] = Side::Kept;
+        kept_keys.push_back(element_key(block, block.element(e)));
       } else {
         if (is_solid(block.type))
           return fail(why_not, fmt::format("element {} of block '{}' is a solid with every node on the plane",
@@ -218,12 +208,8 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
       }
     }
   }
-  std::unordered_set<ElementKey, ElementKeyHash> kept_keys;
-  for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
-    const auto& block = whole.mesh.blocks[b];
-    for (std::size_t e = 0; e < block.size(); ++e)
-      if (where[b][e] == Side::Kept) kept_keys.insert(element_key(block, block.element(e)));
-  }
+  std::sort(dropped.begin(), dropped.end());
+  std::sort(kept_keys.begin(), kept_keys.end());
   for (std::size_t b = 0; b < whole.mesh.blocks.size(); ++b) {
     const auto& block = whole.mesh.blocks[b];
     for (std::size_t e = 0; e < block.size(); ++e) {
@@ -232,7 +218,7 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
       const auto el = block.element(e);
       for (std::size_t i = 0; i < el.size(); ++i) m[i] = mirror[static_cast<std::size_t>(el[i])];
       const auto& other = where[b][e] == Side::Kept ? dropped : kept_keys;
-      if (!other.contains(element_key(block, {m.data(), el.size()})))
+      if (!std::binary_search(other.begin(), other.end(), element_key(block, {m.data(), el.size()})))
         return fail(why_not, fmt::format("element {} of block '{}' has no mirror element", e, block.name));
     }
   }

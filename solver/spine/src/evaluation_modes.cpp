@@ -61,6 +61,7 @@ void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySo
   // A lumped chain has fewer dofs than the modes asked for: all of its modes are then the answer.
   mo.count = std::min<int>(count, static_cast<int>(pm.system->size()));
   mo.eigensolver = pm.eigensolver;
+  mo.shapes = false;  // the pipeline works on the independent dofs
   const auto t0 = std::chrono::steady_clock::now();
   pm.modal = fe::ModalAnalysis(pm.system).solve(mo, pm.prestress(), std::move(solver));
   pm.modal_s += seconds_since(t0);

@@ -14,6 +14,7 @@
 #include "seatpan/fe/analysis/block_lanczos.hpp"
 #include "seatpan/fe/analysis/geometric_stiffness.hpp"
 #include "seatpan/fe/linear_solver.hpp"
+#include "seatpan/fe/parallel_for.hpp"
 
 namespace seatpan::fe {
 
@@ -160,9 +161,11 @@ std::vector<double> normalise_and_check(const Eigen::VectorXd& eigenvalues, Eige
   for (Eigen::Index c = 0; c < K.outerSize(); ++c)
     stiffness_scale = std::max(stiffness_scale, std::abs(K.coeff(c, c)));
   // M Φ and K Φ for all modes in one pass over each matrix (a product per mode would stream the 45 MB
-  // matrices 2m times at the default mesh).
-  const Eigen::MatrixXd MPhi = M * modes;
-  const Eigen::MatrixXd KPhi = K * modes;
+  // matrices 2m times at the default mesh), the two products on two threads (each product runs on one
+  // thread, so its result does not depend on which).
+  Eigen::MatrixXd MPhi, KPhi;
+  parallel_for(
+      2, [&](std::size_t i) { (i == 0 ? MPhi : KPhi) = (i == 0 ? M : K) * modes; }, 2, 1);
   std::vector<double> frequencies_hz;
   for (Eigen::Index j = 0; j < modes.cols(); ++j) {
     const double lambda = eigenvalues[j];
@@ -262,9 +265,11 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
     r.effective_mass.col(d) = r.participation.col(d).cwiseAbs2();
     r.total_mass[d] = system.rigid_translation(Vec3::Unit(d)).dot(Mr);
   }
-  r.shapes.resize(3 * static_cast<Eigen::Index>(system.dofs().node_count()), m);
-  for (Eigen::Index j = 0; j < m; ++j)
-    r.shapes.col(j) = system.nodal_translations(system.expand(Eigen::VectorXd(r.modes.col(j))));
+  if (options.shapes) {
+    r.shapes.resize(3 * static_cast<Eigen::Index>(system.dofs().node_count()), m);
+    for (Eigen::Index j = 0; j < m; ++j)
+      r.shapes.col(j) = system.nodal_translations(system.expand(Eigen::VectorXd(r.modes.col(j))));
+  }
   return r;
 }
 

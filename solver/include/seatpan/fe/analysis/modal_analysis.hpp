@@ -31,12 +31,16 @@ struct ModalOptions {
   int max_iterations = 1000;  // Spectra's restarts (lanczos only)
   Eigensolver eigensolver = Eigensolver::block_lanczos;
   int block_size = 8;  // right-hand sides per solve (block_lanczos only)
+  // Fill ModalResult::shapes (every node's translations per mode, for output). A pipeline that works on
+  // the independent dofs (`modes`) skips it: 0.1 s of expansions at the default spine.
+  bool shapes = true;
 };
 
 struct ModalResult {
   std::vector<double> frequencies_hz;  // ascending
   Eigen::VectorXd eigenvalues;         // ω² (rad/s)²
-  Eigen::MatrixXd shapes;              // full nodal translations, 3 per node x modes (mass-normalised)
+  Eigen::MatrixXd shapes;              // full nodal translations, 3 per node x modes (mass-normalised);
+                                       // empty unless ModalOptions::shapes
   Eigen::MatrixXd modes;               // the same over the independent dofs q (n_q x modes)
   Eigen::MatrixXd participation;       // modes x 3 (x, y, z): Γ = φᵀ M r  (sqrt(t))
   Eigen::MatrixXd effective_mass;      // modes x 3: Γ² (t)
