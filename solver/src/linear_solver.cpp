@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "heap_policy.hpp"
 #include "suitesparse_memory.hpp"
 
 namespace seatpan::fe {
@@ -178,8 +179,10 @@ struct CholeskySolver::Impl {
 CholeskySolver::CholeskySolver(std::function<std::string(Eigen::Index)> describe)
     : impl_(std::make_unique<Impl>()) {
   use_single_threaded_blas();
-  // Also keeps suitesparse_memory.cpp, whose static initialiser installs the allocator, in the link.
+  // Also keeps suitesparse_memory.cpp and heap_policy.cpp, whose static initialisers install the
+  // allocator and the heap policy, in the link.
   (void)detail::suitesparse_huge_pages();
+  (void)detail::heap_policy_set();
   impl_->describe = std::move(describe);
 }
 CholeskySolver::~CholeskySolver() = default;
