@@ -74,6 +74,11 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
     if (side[i] == Side::Mirror) ++out.mirror_nodes;
   }
   if (out.plane_nodes == nodes.size()) return fail(why_not, "every node lies on the plane y = 0");
+  for (const auto& block : whole.mesh.blocks)
+    for (auto n : block.connectivity)
+      if (n < 0 || static_cast<std::size_t>(n) >= nodes.size())
+        return fail(why_not, fmt::format("block '{}' refers to node {} (the model has {} nodes)", block.name,
+                                         n, nodes.size()));
   std::sort(by_position.begin(), by_position.end());
 
   // Coincident nodes (the two sides of a facet articulation, a reference node on a mesh node) are told
@@ -88,9 +93,9 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
       last_block[ni] = static_cast<std::int32_t>(b);
       blocks_of[ni] = (blocks_of[ni] ^ (b + 1)) * 1099511628211ull;
     }
-  const auto no_mirror = [&](std::size_t i, const char* why) {
-    return fail(why_not, fmt::format("node {} at ({:g}, {:g}, {:g}) mm has {} mirror node", i, nodes[i](0),
-                                     nodes[i](1), nodes[i](2), why));
+  const auto no_mirror = [&](std::size_t i, const char* what) {
+    return fail(why_not, fmt::format("node {} at ({:g}, {:g}, {:g}) mm has {}", i, nodes[i](0), nodes[i](1),
+                                     nodes[i](2), what));
   };
 
   // Rigid-coupling reference nodes are matched through their couplings below (the two reference nodes
@@ -122,10 +127,11 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
     look(k);
     for (int d = 0; d < 27 && found.empty(); ++d)
       if (d != 13) look(Key{k[0] + d % 3 - 1, k[1] + (d / 3) % 3 - 1, k[2] + d / 9 - 1});
-    if (found.empty()) return no_mirror(i, "no");
-    if (found.size() > 1) return no_mirror(i, "more than one (coincident nodes of the same blocks)");
+    if (found.empty()) return no_mirror(i, "no mirror node");
+    if (found.size() > 1)
+      return no_mirror(i, "more than one mirror node (coincident nodes of the same blocks)");
     const auto mi = static_cast<std::size_t>(found.front());
-    if (mirror[mi] >= 0) return no_mirror(i, "the same");
+    if (mirror[mi] >= 0) return no_mirror(i, "the mirror node of another node");
     mirror[i] = found.front();
     mirror[mi] = static_cast<std::int32_t>(i);
   }
@@ -154,7 +160,8 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
     if (side[r] == Side::Mirror) continue;
     std::vector<std::int32_t> image;
     for (auto n : slaves[c]) {
-      if (mirror[static_cast<std::size_t>(n)] < 0) return no_mirror(static_cast<std::size_t>(n), "no");
+      if (mirror[static_cast<std::size_t>(n)] < 0)
+        return no_mirror(static_cast<std::size_t>(n), "no mirror node");
       image.push_back(mirror[static_cast<std::size_t>(n)]);
     }
     std::sort(image.begin(), image.end());
@@ -167,15 +174,17 @@ std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why
       continue;
     }
     const auto twin = coupling_by_slaves.find(image);
-    if (twin == coupling_by_slaves.end()) return no_mirror(r, "no coupling with mirrored slaves, so no");
+    if (twin == coupling_by_slaves.end())
+      return no_mirror(r,
+                       "no mirror node (no rigid coupling has the mirror images of its coupling's slaves)");
     const auto t = static_cast<std::size_t>(whole.rigid[twin->second].reference_node);
     if ((nodes[t] - Vec3(nodes[r](0), -nodes[r](1), nodes[r](2))).norm() > tol || mirror[t] >= 0)
-      return no_mirror(r, "no");
+      return no_mirror(r, "no mirror node (the twin coupling's reference node is not at its mirror image)");
     mirror[r] = static_cast<std::int32_t>(t);
     mirror[t] = static_cast<std::int32_t>(r);
   }
   for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (side[i] == Side::Mirror && mirror[i] < 0) return no_mirror(i, "no");
+    if (side[i] == Side::Mirror && mirror[i] < 0) return no_mirror(i, "no mirror node");
 
   // Classify the elements; every kept one must have its mirror image among the dropped ones.
   std::vector<ElementKey> dropped, kept_keys;  // sorted below, for binary search

@@ -186,6 +186,12 @@ TEST(Symmetry, RefusesWhatIsNotItsOwnMirrorImage) {
     EXPECT_NE(why.find("mirror"), std::string::npos) << why;
   }
   {
+    Model m = symmetric_column();
+    m.mesh.blocks[1].connectivity.back() = 100000;  // the midline truss names a node that does not exist
+    EXPECT_FALSE(symmetric_half(m, &why));
+    EXPECT_NE(why.find("refers to node 100000"), std::string::npos) << why;
+  }
+  {
     Model chain = test::spring_chain(3, 1.0, 1e-3);  // every node on the plane: nothing to halve
     EXPECT_FALSE(symmetric_half(chain, &why));
     EXPECT_NE(why.find("every node lies on the plane"), std::string::npos) << why;

@@ -31,12 +31,12 @@ struct SymmetricHalf {
 };
 
 // The half y >= 0 of a model that is mirror-symmetric about y = 0, or nullopt with the reason in
-// *why_not: no node off the plane (nothing to gain: the lumped models), a node without a mirror node, an
-// element without a mirror element (same type and material), an element with nodes on both sides, a
-// solid on the plane, or a rigid coupling that the mirror would not map onto itself or its twin.
-// Nodes count as on the plane within 1e-9 of the model's extent. Sections are not compared: a
-// model whose left and right sections differ (with mirrored nodes) is not caught here; the tests compare
-// the half with the whole.
+// *why_not: no node off the plane (nothing to gain: the lumped models), an element naming a missing
+// node, a node without a mirror node, an element without a mirror element (same type and material), an
+// element with nodes on both sides, a solid on the plane, or a rigid coupling that the mirror would not
+// map onto itself or its twin. Nodes count as on the plane within 1e-9 of the model's extent. Sections
+// are not compared: a model whose left and right sections differ (with mirrored nodes) is not caught
+// here; the tests compare the half with the whole.
 std::optional<SymmetricHalf> symmetric_half(const Model& whole, std::string* why_not = nullptr);
 
 }  // namespace seatpan::fe
