@@ -112,10 +112,9 @@ void bench(const std::string& level, double angle, bool kg, bool analyse_only, b
   double pmax = 0.0;
   for (const auto& d : r.discs) pmax = std::max(pmax, d.max_mpa);
   fmt::print(
-      "{:8s} {:4.1f} deg {}  dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s (reported "
-      "{:7.3f}) "
-      " "
-      "CHOLMOD analyse {:6.3f} s{} + factorise {:6.3f} s  ratio eval/(analyse+factorise) {:6.2f}  "
+      "{:8s} {:4.1f} deg {}  dofs {:8d} nnz(K) {:10d}  build {:7.3f} s  evaluation {:7.3f} s "
+      "(reported {:7.3f})  CHOLMOD analyse {:6.3f} s{} + factorise {:6.3f} s  ratio eval/(analyse+factorise) "
+      "{:6.2f}  "
       "eval/factorise {:6.2f}  factor {:.3e} entries  peak RSS {:8.1f} MiB\n",
       level, angle, r.symmetric_half ? "half " : "whole", r.dofs, static_cast<long long>(K.nonZeros()),
       t_build, t_eval, r.elapsed_s, t_analyze, chol.stats().reused_orderings > 0 ? " (ordering reused)" : "",

@@ -71,14 +71,14 @@ class HarmonicRunner {
     auto o = base_;
     o.frequencies_hz = f;
     const auto r = direct_ ? analysis_.solve_direct(o, pm_.prestress()) : modal_->solve(f);
-    if (supported_mass_kg) *supported_mass_kg = pm_.mass_factor * r.supported_mass / fe::units::kg;
+    if (supported_mass_kg) *supported_mass_kg = pm_.mass_factor() * r.supported_mass / fe::units::kg;
     std::vector<Sample> out(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
       out[i].f = f[i];
       out[i].t = r.node_acceleration.at(0).at(i)(2) / base_.base_acceleration;
       for (std::size_t p = 1; p < base_.nodes.size(); ++p)
         out[i].points.push_back(r.node_acceleration.at(p).at(i)(2) / base_.base_acceleration);
-      out[i].mass = pm_.mass_factor * r.base_reaction.at(i) / base_.base_acceleration / fe::units::kg;
+      out[i].mass = pm_.mass_factor() * r.base_reaction.at(i) / base_.base_acceleration / fe::units::kg;
       for (const auto& p : r.set_pressure) out[i].pressure_amp.push_back(std::abs(p.at(i)));
     }
     return out;
@@ -183,8 +183,8 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   EvaluationResult res;
   res.prestressed = pm.prestressed;
   res.dofs = pm.system->size();
-  res.symmetric_half = pm.mass_factor != 1.0;
-  res.modes = detail::mode_table(pm.modal, pm.mass_factor);
+  res.symmetric_half = pm.symmetric_half;
+  res.modes = detail::mode_table(pm.modal, pm.mass_factor());
   if (res.modes.size() > static_cast<std::size_t>(options.modes))
     res.modes.resize(static_cast<std::size_t>(options.modes));
   res.timing.system_s = pm.system_s;

@@ -12,10 +12,11 @@ namespace seatpan::spine::detail {
 
 // The assembled system, the gravity preload (when the model has gravity) and the prestressed modes.
 struct PrestressedModes {
-  // The model the system was built from: the spine's own, or its symmetric half (then `mass_factor` = 2:
-  // the half carries half of every mass, reaction and effective mass of the whole body).
+  // The model the system was built from: the spine's own, or its symmetric half, which carries half of
+  // every mass, reaction and effective mass of the whole body (mass_factor() scales them back).
   std::shared_ptr<const fe::Model> model;
-  double mass_factor = 1.0;
+  bool symmetric_half = false;
+  double mass_factor() const { return symmetric_half ? 2.0 : 1.0; }
   std::shared_ptr<const fe::System> system;
   std::optional<fe::StaticResult> preload;
   fe::ModalResult modal;

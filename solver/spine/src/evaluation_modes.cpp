@@ -32,7 +32,7 @@ PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geom
   if (symmetric_half) half = fe::symmetric_half(model.model);
   if (half) {
     out.model = std::make_shared<const fe::Model>(std::move(half->model));
-    out.mass_factor = 2.0;
+    out.symmetric_half = true;
   } else {
     // Not owned: the SpineModel outlives the evaluation.
     out.model = std::shared_ptr<const fe::Model>(&model.model, [](const fe::Model*) {});
@@ -84,8 +84,8 @@ std::vector<ModeInfo> modes(const SpineModel& model, int count, std::size_t* dof
   const auto pm = detail::prestressed_modes(model, count, geometric_stiffness, fe::Eigensolver::block_lanczos,
                                             symmetric_half);
   if (dofs) *dofs = pm.system->size();
-  if (solved_half) *solved_half = pm.mass_factor != 1.0;
-  return detail::mode_table(pm.modal, pm.mass_factor);
+  if (solved_half) *solved_half = pm.symmetric_half;
+  return detail::mode_table(pm.modal, pm.mass_factor());
 }
 
 }  // namespace seatpan::spine

@@ -165,7 +165,14 @@ std::vector<double> normalise_and_check(const Eigen::VectorXd& eigenvalues, Eige
   // thread, so its result does not depend on which).
   Eigen::MatrixXd MPhi, KPhi;
   parallel_for(
-      2, [&](std::size_t i) { (i == 0 ? MPhi : KPhi) = (i == 0 ? M : K) * modes; }, 2, 1);
+      2,
+      [&](std::size_t i) {
+        if (i == 0)
+          MPhi = M * modes;
+        else
+          KPhi = K * modes;
+      },
+      2, 1);
   std::vector<double> frequencies_hz;
   for (Eigen::Index j = 0; j < modes.cols(); ++j) {
     const double lambda = eigenvalues[j];
