@@ -43,12 +43,14 @@ COPY docker/cyclonedds/ /etc/seatpan/cyclonedds/
 COPY --from=build /opt/seatpan/ /opt/seatpan/
 COPY docker/seatpan-entrypoint docker/seatpan-healthcheck /opt/seatpan/bin/
 
-# Configuration is environment + mounted files only (docs/deploy.md): seatpan-entrypoint maps the
-# SEATPAN_* variables to service flags; SEATPAN_DOMAIN is read by the service itself. The loopback DDS
+# Configuration is environment + mounted files only (docs/deploy.md): the service reads its SEATPAN_*
+# variables itself, as on any host. XDG_STATE_HOME=/var/lib puts the default result store (the XDG
+# state directory's seatpan/seatpan-results.sqlite) in /var/lib/seatpan, the volume. The loopback DDS
 # config is the default because it never multicasts on a network nobody chose; network.xml and
 # unicast.xml are the alternatives for DDS peers on other hosts.
 ENV PATH=/opt/seatpan/bin:/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
     SEATPAN_DATA_DIR=/opt/seatpan/share/seatpan/data \
+    XDG_STATE_HOME=/var/lib \
     CYCLONEDDS_URI=file:///etc/seatpan/cyclonedds/loopback.xml
 WORKDIR /var/lib/seatpan
 USER seatpan:seatpan

@@ -10,18 +10,23 @@
 
 #include "seatpan/dds/client.hpp"
 #include "seatpan/dds/qos_profiles.hpp"
+#include "seatpan/dds/security.hpp"
 
 int main(int argc, char** argv) {
   using namespace seatpan;
   using Clock = std::chrono::steady_clock;
   CLI::App cli{"bench_service: seatpan-service overhead and burst throughput"};
   int domain = 0, count = 200, burst = 100;
+  std::optional<std::string> security_dir, identity;
   cli.add_option("--domain", domain, "DDS domain id");
+  cli.add_option("--security", security_dir, "DDS Security profile directory (scripts/dds-security)");
+  cli.add_option("--identity", identity, "identity in the profile (default: client)");
   cli.add_option("--count", count, "sequential requests for the latency figures");
   cli.add_option("--burst", burst, "requests published at once");
   CLI11_PARSE(cli, argc, argv);
 
-  dds::Client client(domain, fmt::format("bench-{}", dds::default_client_id()));
+  dds::Client client(domain, fmt::format("bench-{}", dds::default_client_id()),
+                     dds::resolve_security(security_dir, identity, "client"));
   if (!client.wait_for_service(std::chrono::seconds(10))) {
     fmt::print(stderr, "bench_service: no seatpan-service on domain {}\n", domain);
     return 1;

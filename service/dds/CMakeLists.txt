@@ -11,7 +11,7 @@ target_compile_definitions(seatpan_dds PRIVATE SEATPAN_VERSION="${PROJECT_VERSIO
 # (behind forward declarations) and fmt are used inside only.
 target_link_libraries(seatpan_dds PUBLIC seatpan_idl seatpan_app CycloneDDS::ddsc nlohmann_json::nlohmann_json
                                          Threads::Threads
-                                  PRIVATE SQLite::SQLite3 fmt::fmt)
+                                  PRIVATE SQLite::SQLite3 fmt::fmt CLI11::CLI11)
 
 add_executable(seatpan-service src/service_main.cpp)
 target_link_libraries(seatpan-service PRIVATE seatpan_dds seatpan_app CLI11::CLI11 fmt::fmt)

@@ -79,8 +79,8 @@ std::string default_client_id() {
   return fmt::format("{:.40}:{}", host.data(), getpid());
 }
 
-Client::Client(dds_domainid_t domain, std::string client_id)
-    : client_id_(std::move(client_id)), seq_(random_seq_start()), domain_(domain) {
+Client::Client(dds_domainid_t domain, std::string client_id, const std::optional<Security>& security)
+    : client_id_(std::move(client_id)), seq_(random_seq_start()), domain_(domain, security) {
   if (client_id_.empty() || client_id_.size() > seatpan_MAX_ID)
     throw std::invalid_argument(fmt::format("--client-id must have 1..{} characters", seatpan_MAX_ID));
   const dds_entity_t pp = domain_.participant.get();

@@ -1,6 +1,8 @@
 #include "seatpan/dds/domain.hpp"
 
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +20,55 @@ dds_domainid_t checked(long id, const std::string& origin) {
   return static_cast<dds_domainid_t>(id);
 }
 
+// The domain entity of a secured Domain, deleted with the last Domain that uses it.
+struct ExplicitDomain {
+  dds_entity_t handle = 0;
+  std::string fragment;
+  ExplicitDomain(const ExplicitDomain&) = delete;
+  ExplicitDomain& operator=(const ExplicitDomain&) = delete;
+  ExplicitDomain(dds_entity_t h, std::string f) : handle(h), fragment(std::move(f)) {}
+  ~ExplicitDomain() { dds_delete(handle); }
+};
+
+std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& security) {
+  static std::mutex mutex;
+  static std::map<dds_domainid_t, std::weak_ptr<ExplicitDomain>> live;
+  const std::string fragment = security_config_xml(security);
+  std::lock_guard lock(mutex);
+  if (auto d = live[id].lock()) {
+    if (d->fragment != fragment)
+      throw std::invalid_argument("DDS domain " + std::to_string(id) +
+                                  " is already in use in this process with another security identity");
+    return d;
+  }
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const std::string config = uri && *uri ? std::string(uri) + "," + fragment : fragment;
+  const dds_entity_t handle = dds_create_domain(id, config.c_str());
+  if (handle == DDS_RETCODE_PRECONDITION_NOT_MET)
+    throw std::invalid_argument("DDS domain " + std::to_string(id) +
+                                " is already in use in this process without DDS Security");
+  if (handle < 0)
+    throw DdsError("DDS Security: creating domain " + std::to_string(id) + " with the profile '" +
+                   security.dir + "' failed: " + dds_strretcode(handle) +
+                   " (Cyclone's log above says why)");
+  auto d = std::make_shared<ExplicitDomain>(handle, fragment);
+  live[id] = d;
+  return d;
+}
+
+// A participant that the security plugins refuse (a certificate not from the identity CA, a subject not
+// in the permissions, a signature that does not verify) fails with DDS_RETCODE_ERROR; Cyclone logs the
+// plugin's reason on its own log (stderr with the shipped configurations).
+dds_entity_t create_participant(dds_domainid_t id, const std::optional<Security>& security) {
+  const dds_entity_t pp = dds_create_participant(id, nullptr, nullptr);
+  if (pp < 0 && security)
+    throw DdsError("DDS Security refused the participant of identity '" + security->identity +
+                   "' with the profile '" + security->dir + "' (" + dds_strretcode(pp) +
+                   "): an expired or foreign certificate, an identity without a grant in the permissions, or a "
+                   "governance/permissions document whose signature does not verify; Cyclone's log says which");
+  return pp;
+}
+
 }  // namespace
 
 dds_domainid_t resolve_domain(std::optional<int> flag) {
@@ -32,8 +83,10 @@ dds_domainid_t resolve_domain(std::optional<int> flag) {
   return DDS_DOMAIN_DEFAULT;
 }
 
-Domain::Domain(dds_domainid_t id)
-    : participant(dds_create_participant(id, nullptr, nullptr), "dds_create_participant"),
+Domain::Domain(dds_domainid_t id, const std::optional<Security>& security)
+    : secured_domain(security ? make_secured_domain(id == DDS_DOMAIN_DEFAULT ? 0 : id, *security) : nullptr),
+      participant(create_participant(security && id == DDS_DOMAIN_DEFAULT ? 0 : id, security),
+                  "dds_create_participant"),
       request_topic(
           dds_create_topic(participant.get(), &seatpan_DesignRequest_desc, kRequestTopic, nullptr, nullptr),
           "dds_create_topic(DesignRequest)"),

@@ -120,11 +120,17 @@ int main(int argc, char** argv) {
   CLI::App cli{"seatpan-request: ask a seatpan-service for the optimal seat-pan angle"};
   cli.set_version_flag("--version", "seatpan-request " SEATPAN_VERSION);
   std::optional<int> domain;
+  std::optional<std::string> security_dir, identity;
   app::JobSpec spec;
   std::string file, client_id, request_id, await_id;
   double timeout_s = 600, match_timeout_s = 5;
   bool json = false, no_wait = false, wait_for_service = false;
   cli.add_option("--domain", domain, "DDS domain id (default: $SEATPAN_DOMAIN, else Cyclone's default)");
+  cli.add_option("--security", security_dir,
+                 "DDS Security profile directory (scripts/dds-security; default: $SEATPAN_SECURITY, else "
+                 "unsecured)");
+  cli.add_option("--identity", identity,
+                 "identity in the --security profile (default: $SEATPAN_IDENTITY, else client)");
   cli.add_option("--file", file, "request as JSON (the `seatpan optimize` job format); flags override it");
   // The job's options, from the schema's rows: the same flags, help and defaults as `seatpan optimize`.
   const app::JobOptions job_options(cli, spec,
@@ -156,14 +162,16 @@ int main(int argc, char** argv) {
       spec = from_file;
     }
     const dds_domainid_t domain_id = dds::resolve_domain(domain);
-    dds::Client client(domain_id, client_id.empty() ? dds::default_client_id() : client_id);
+    const auto security = dds::resolve_security(security_dir, identity, "client");
+    dds::Client client(security && domain_id == DDS_DOMAIN_DEFAULT ? 0 : domain_id,
+                       client_id.empty() ? dds::default_client_id() : client_id, security);
     const auto seconds = [](double s) { return std::chrono::duration<double>(s); };
     // How long to look for a service: --match-timeout, or all of --timeout with --wait.
     const double find_s = wait_for_service ? timeout_s : std::min(match_timeout_s, timeout_s);
     const auto no_service = [&](std::string_view what) {
       fmt::print(stderr,
                  "seatpan-request: no seatpan-service matched on {} within {} s; {} (is one running on this "
-                 "domain with the same CYCLONEDDS_URI? --wait keeps waiting for one, up to --timeout)\n",
+                 "domain with the same CYCLONEDDS_URI and --security profile? --wait keeps waiting for one, up to --timeout)\n",
                  domain_name(domain_id), find_s, what);
       return kNoService;
     };
@@ -221,7 +229,7 @@ int main(int argc, char** argv) {
     if (!result) {
       fmt::print(stderr,
                  "seatpan-request: no result for request '{}' within {} s (is seatpan-service running on "
-                 "this domain with the same CYCLONEDDS_URI?)\n",
+                 "this domain with the same CYCLONEDDS_URI and --security profile?)\n",
                  id, timeout_s);
       return kNoAnswer;
     }

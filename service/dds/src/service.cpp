@@ -63,7 +63,7 @@ Service::Service(ServiceConfig config, JobRunner runner)
       runner_(std::move(runner)),
       id_limit_(config_.max_ids_per_writer, kReaderInstances - 64),
       store_(open_store(config_.store_path, config_.store_max_rows, store_notice_)),
-      domain_(config_.domain),
+      domain_(config_.domain, config_.security),
       queue_(config_.max_queue) {
   if (config_.workers < 1) throw std::invalid_argument("--workers must be at least 1");
   if (config_.max_queue < 1) throw std::invalid_argument("--max-queue must be at least 1");

@@ -31,10 +31,12 @@ def _note_abandoned(error, request_ids):
 
 class Client:
     """One DDS participant on `domain` (None: $SEATPAN_DOMAIN, else the domain of CYCLONEDDS_URI).
-    Keep one per process and domain: discovery costs about a second per new participant."""
+    Keep one per process and domain: discovery costs about a second per new participant.
+    `security`: a DDS Security profile directory (scripts/dds-security; None: $SEATPAN_SECURITY, else
+    unsecured) and `identity` its identity (None: $SEATPAN_IDENTITY, else "client")."""
 
-    def __init__(self, domain=None, client_id=None):
-        self._link = _native.ServiceLink(domain, client_id or "")
+    def __init__(self, domain=None, client_id=None, security=None, identity=None):
+        self._link = _native.ServiceLink(domain, client_id or "", security, identity)
 
     @property
     def domain(self):

@@ -58,19 +58,23 @@ std::string run_local(const std::string& job_json, const ProgressSink& progress,
 }
 
 struct ServiceLink::Impl {
-  Impl(dds_domainid_t domain, std::string client_id) : client(domain, std::move(client_id)) {}
+  Impl(dds_domainid_t domain, std::string client_id, const std::optional<dds::Security>& security)
+      : client(domain, std::move(client_id), security) {}
   dds::Client client;
 };
 
-ServiceLink::ServiceLink(std::optional<int> domain, std::string client_id)
+ServiceLink::ServiceLink(std::optional<int> domain, std::string client_id, std::optional<std::string> security,
+                         std::optional<std::string> identity)
     : domain_(static_cast<int>(dds::resolve_domain(domain))) {
+  const auto profile = dds::resolve_security(security, identity, "client");
+  if (profile && domain_ == static_cast<int>(DDS_DOMAIN_DEFAULT)) domain_ = 0;  // see dds/domain.hpp
   if (client_id.empty()) {
     // host:pid plus a counter: two links in one process must not share a client id, or their
     // generated request ids would collide (dds::Client numbers requests per client object).
     static std::atomic<unsigned> links{0};
     client_id = fmt::format("{}.py{}", dds::default_client_id(), ++links);
   }
-  impl_ = std::make_unique<Impl>(static_cast<dds_domainid_t>(domain_), std::move(client_id));
+  impl_ = std::make_unique<Impl>(static_cast<dds_domainid_t>(domain_), std::move(client_id), profile);
 }
 
 ServiceLink::~ServiceLink() = default;

@@ -33,7 +33,10 @@ std::string run_local(const std::string& job_json, const ProgressSink& progress,
 class ServiceLink {
  public:
   // domain: nullopt = $SEATPAN_DOMAIN, else the default of CYCLONEDDS_URI. client_id: empty = generated.
-  ServiceLink(std::optional<int> domain, std::string client_id);
+  // `security` / `identity`: a DDS Security profile (dds::resolve_security: else $SEATPAN_SECURITY /
+  // $SEATPAN_IDENTITY, else unsecured; the identity defaults to "client").
+  ServiceLink(std::optional<int> domain, std::string client_id, std::optional<std::string> security = {},
+              std::optional<std::string> identity = {});
   ~ServiceLink();
   int domain() const { return domain_; }
   const std::string& client_id() const;

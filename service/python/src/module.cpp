@@ -177,8 +177,10 @@ PYBIND11_MODULE(_native, m) {
   m.def("run_local", &run_local, py::arg("job_json"), py::arg("progress") = py::none(),
         "Runs a job in this process; returns the answer as JSON text. Ctrl-C cancels it.");
   py::class_<Link>(m, "ServiceLink")
-      .def(py::init<std::optional<int>, const std::string&>(), py::arg("domain") = py::none(),
-           py::arg("client_id") = "")
+      .def(py::init<std::optional<int>, const std::string&, std::optional<std::string>,
+                    std::optional<std::string>>(),
+           py::arg("domain") = py::none(), py::arg("client_id") = "", py::arg("security") = py::none(),
+           py::arg("identity") = py::none())
       .def_property_readonly("domain", &Link::domain)
       .def_property_readonly("client_id", &Link::client_id)
       .def("wait_for_service", &Link::wait_for_service, py::arg("timeout_s"))

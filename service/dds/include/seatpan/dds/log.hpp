@@ -6,6 +6,10 @@
 
 namespace seatpan::dds {
 
+// Lines below `level` (debug < info < warn < error) are dropped; the default is info. Throws
+// std::invalid_argument for another name.
+void set_log_level(std::string_view level);
+
 void log_event(std::string_view level, std::string_view event,
                nlohmann::json fields = nlohmann::json::object());
 

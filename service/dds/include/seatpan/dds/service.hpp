@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -38,6 +39,7 @@ struct ServiceConfig {
   std::string store_path = "seatpan-results.sqlite";
   std::size_t store_max_rows = kDefaultStoreRows;  // beyond, the oldest answers are evicted
   std::string service_id;                          // default: host:pid
+  std::optional<Security> security;                // DDS Security profile (none: unsecured)
   RequestPolicy policy;
 };
 
