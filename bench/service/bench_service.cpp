@@ -75,5 +75,7 @@ int main(int argc, char** argv) {
   fmt::print("burst of {}: {} answered ({} OK, {} lost, {} duplicates) in {:.3f} s = {:.0f} requests/s\n",
              burst, got.size(), ok, ids.size() - got.size(), duplicates, s, got.size() / s);
   fmt::print("OVERHEAD_MEDIAN_MS {:.4f}\n", pct(overhead_ms, 0.5));
+  fmt::print("ROUNDTRIP_MEDIAN_MS {:.4f}\n", pct(total_ms, 0.5));
+  fmt::print("BURST_PER_S {:.2f}\n", got.size() / s);
   return got.size() == ids.size() ? 0 : 1;
 }

@@ -8,12 +8,13 @@ endif()
 add_executable(integration_tests service_fixture.cpp service_test.cpp lifecycle_test.cpp memory_test.cpp
                                  request_id_test.cpp forgery_test.cpp durability_test.cpp store_fault_test.cpp
                                  peer_limits_test.cpp agreement_test.cpp
-                                 no_service_test.cpp)
+                                 no_service_test.cpp security_test.cpp config_test.cpp)
 target_link_libraries(integration_tests PRIVATE seatpan_dds seatpan_app seatpan_test_main nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_tests PRIVATE
   SEATPAN_SERVICE_EXE="$<TARGET_FILE:seatpan-service>"
   SEATPAN_REQUEST_EXE="$<TARGET_FILE:seatpan-request>"
-  SEATPAN_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/tests/dds/loopback.xml")
+  SEATPAN_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/tests/dds/loopback.xml"
+  SEATPAN_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/dds-security")
 add_dependencies(integration_tests seatpan-service seatpan-request)
 gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "integration."
   PROPERTIES TIMEOUT 180 LABELS "dds")

@@ -91,9 +91,9 @@ void ServiceTest::TearDown() {
 void ServiceTest::spawn_service(const std::vector<std::string>& extra) {
   ASSERT_LT(service_pid_, 0) << "a service is already running";
   log_ = dir_ / ("service-" + std::to_string(++runs_) + ".log");
-  std::vector<std::string> argv = {
-      SEATPAN_SERVICE_EXE,   "--domain",     std::to_string(domain_),         "--store",
-      store_path().string(), "--service-id", "itest-" + std::to_string(runs_)};
+  std::vector<std::string> argv = {SEATPAN_SERVICE_EXE, "--domain", std::to_string(domain_), "--service-id",
+                                   "itest-" + std::to_string(runs_)};
+  if (pass_store_) argv.insert(argv.end(), {"--store", store_path().string()});
   argv.insert(argv.end(), extra.begin(), extra.end());
   service_pid_ = spawn(argv, -1, log_);
   ASSERT_GT(service_pid_, 0);

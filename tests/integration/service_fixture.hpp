@@ -45,6 +45,7 @@ class ServiceTest : public ::testing::Test {
   std::vector<std::string> request_argv(const std::vector<std::string>& args, int timeout_s) const;
   std::filesystem::path dir_;  // scratch folder of this test
   pid_t service_pid_ = -1;
+  bool pass_store_ = true;  // false: start the service without --store (its default store)
 
  private:
   void spawn_service(const std::vector<std::string>& extra);
