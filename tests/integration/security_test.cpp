@@ -91,15 +91,16 @@ TEST_F(SecurityTest, UnauthenticatedParticipantNeitherReadsResultsNorInjectsRequ
   dds::Client eve(domain(), "victim");
   eve.publish(cheap_spec(), "eve-1");
   // The victim, secured, is answered meanwhile (the control: results are published on this domain).
-  const Command victim = request(job({"--security", profile_, "--client-id", "victim", "--request-id", "v-1"}));
+  const Command victim =
+      request(job({"--security", profile_, "--client-id", "victim", "--request-id", "v-1"}));
   ASSERT_EQ(victim.exit_code, 0) << victim.out;
   EXPECT_EQ(parse(victim).value("status", ""), "OK");
   EXPECT_FALSE(eve.await("v-1", std::chrono::seconds(3))) << "an unauthenticated reader got the result";
   EXPECT_FALSE(eve.service_matched());
   EXPECT_TRUE(eve.statuses().empty()) << "an unauthenticated reader saw the ServiceStatus";
   EXPECT_FALSE(eve.await("eve-1", std::chrono::seconds(1)));
-  EXPECT_EQ(log_lines({"v-1"}).size() > 0, true);         // the log names the requests it received...
-  EXPECT_TRUE(log_lines({"eve-1"}).empty());                // ...and eve's never reached the service
+  EXPECT_EQ(log_lines({"v-1"}).size() > 0, true);  // the log names the requests it received...
+  EXPECT_TRUE(log_lines({"eve-1"}).empty());       // ...and eve's never reached the service
   // The same through seatpan-request without --security: no service is ever matched (exit 8).
   const Command plain = request(job({"--request-id", "plain-1", "--match-timeout", "4"}));
   EXPECT_EQ(plain.exit_code, 8) << plain.out;
@@ -111,8 +112,8 @@ TEST_F(SecurityTest, ForeignIdentityIsNotMatched) {
   ASSERT_FALSE(HasFatalFailure());
   // profile/rogue: a complete profile of another CA that grants its "client" everything. Its participant
   // exists (exit 8, not 1) but the service's authentication rejects the handshake: no match.
-  const Command rogue = request(job({"--security", profile_ + "/rogue", "--request-id", "rogue-1",
-                                     "--match-timeout", "5"}));
+  const Command rogue =
+      request(job({"--security", profile_ + "/rogue", "--request-id", "rogue-1", "--match-timeout", "5"}));
   EXPECT_EQ(rogue.exit_code, 8) << rogue.out;
   EXPECT_TRUE(log_lines({"rogue-1"}).empty());
   // The genuine client is still served.
@@ -131,6 +132,8 @@ TEST_F(SecurityTest, EachIdentityGetsOnlyItsGrantedEndpoints) {
               DDS_RETCODE_NOT_ALLOWED_BY_SECURITY);
     EXPECT_GT(dds_create_writer(pp, client.request_topic.get(), nullptr, nullptr), 0);  // granted
     EXPECT_GT(dds_create_reader(pp, client.result_topic.get(), nullptr, nullptr), 0);   // granted
+    // An unsecured participant here would silently join with the client's identity: refused.
+    EXPECT_THROW(dds::Domain(static_cast<dds_domainid_t>(domain())), std::invalid_argument);
   }
   {
     // One security configuration per domain id and process: the service identity on the next id.
@@ -147,9 +150,9 @@ TEST_F(SecurityTest, TamperedPermissionsAreRefused) {
   ASSERT_FALSE(HasFailure());
   // The service refuses to start, saying why; Cyclone's log names the failed signature check.
   EXPECT_EQ(run_service_to_exit({"--security", tampered}, std::chrono::seconds(20)), 1);
-  EXPECT_EQ(log_lines({"\"event\":\"fatal\"", "DDS Security refused the participant of identity 'service'"})
-                .size(),
-            1u);
+  EXPECT_EQ(
+      log_lines({"\"event\":\"fatal\"", "DDS Security refused the participant of identity 'service'"}).size(),
+      1u);
   EXPECT_FALSE(log_lines({"validating local permissions"}).empty());
   EXPECT_TRUE(log_lines({"\"event\":\"ready\""}).empty());
   // So does a client.

@@ -20,7 +20,7 @@ os.environ["CYCLONEDDS_URI"] = "file://" + LOOPBACK_XML
 os.environ["SEATPAN_DDS_TAG"] = f"pytest-{os.getpid()}"
 os.environ.pop("SEATPAN_DOMAIN", None)
 
-BASE_DOMAIN = 200 + os.getpid() % 10 * 3  # three domains per run: 200..229
+BASE_DOMAIN = 200 + os.getpid() % 10 * 3  # four domains per run: 200..230 (the Tag isolates runs)
 
 
 class Service:
@@ -68,6 +68,19 @@ def slow_service(scratch):
     """A service that pauses 60 s (cancellably) before each job: a wait that is still running when the
     test interrupts it."""
     s = Service(scratch, BASE_DOMAIN + 1, "slow", ["--job-delay", "60", "--grace", "0"])
+    yield s
+    s.stop()
+
+
+@pytest.fixture(scope="session")
+def secured_service(scratch):
+    """A service with a DDS Security profile made for this run by scripts/dds-security (no committed keys)."""
+    profile = scratch / "profile"
+    script = Path(__file__).parents[2] / "scripts" / "dds-security"
+    subprocess.run([str(script), "--days", "2", "--no-rogue", str(profile)], check=True,
+                   stdout=subprocess.DEVNULL)
+    s = Service(scratch, BASE_DOMAIN + 3, "secured", ["--security", str(profile)])
+    s.profile = profile
     yield s
     s.stop()
 

@@ -113,6 +113,18 @@ def test_no_service_raises_within_the_stated_time(empty_domain):
     assert 1.5 <= elapsed < 1.5 + 20  # it waited the stated time, and did not hang
 
 
+def test_secured_client_is_answered_by_a_secured_service(secured_service):
+    client = seatpan.Client(secured_service.domain, security=str(secured_service.profile))
+    r = client.optimize(job())
+    assert r["status"] == "OK" and r["service_id"] == "pytest-secured"
+    assert r["optimal_angle_deg"] == pytest.approx(seatpan.local.optimize(**job())["optimal_angle_deg"], abs=1e-12)
+    # One security configuration per domain and process: an unsecured client there is refused clearly.
+    with pytest.raises(ValueError, match="already in use in this process"):
+        seatpan.Client(secured_service.domain)
+    with pytest.raises(ValueError, match="nobody_cert.pem"):
+        seatpan.Client(secured_service.domain, security=str(secured_service.profile), identity="nobody")
+
+
 def test_timeout_when_the_answer_does_not_come(slow_service):
     with pytest.raises(seatpan.Timeout, match="no answer"):
         seatpan.optimize(job(range_deg=[1, 39]), domain=slow_service.domain, timeout=1.0)

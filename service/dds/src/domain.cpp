@@ -30,11 +30,24 @@ struct ExplicitDomain {
   ~ExplicitDomain() { dds_delete(handle); }
 };
 
+std::mutex secured_mutex;
+std::map<dds_domainid_t, std::weak_ptr<ExplicitDomain>> secured_live;  // guarded by secured_mutex
+
+// An unsecured participant on a domain this process created with a security profile would silently
+// join with that profile's identity: refuse it instead.
+void check_not_secured(dds_domainid_t id) {
+  std::lock_guard lock(secured_mutex);
+  const auto it = secured_live.find(id);
+  if (it != secured_live.end() && !it->second.expired())
+    throw std::invalid_argument(
+        "DDS domain " + std::to_string(id) +
+        " is already in use in this process with DDS Security; give the same profile");
+}
+
 std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& security) {
-  static std::mutex mutex;
-  static std::map<dds_domainid_t, std::weak_ptr<ExplicitDomain>> live;
+  auto& live = secured_live;
   const std::string fragment = security_config_xml(security);
-  std::lock_guard lock(mutex);
+  std::lock_guard lock(secured_mutex);
   if (auto d = live[id].lock()) {
     if (d->fragment != fragment)
       throw std::invalid_argument("DDS domain " + std::to_string(id) +
@@ -49,8 +62,7 @@ std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& sec
                                 " is already in use in this process without DDS Security");
   if (handle < 0)
     throw DdsError("DDS Security: creating domain " + std::to_string(id) + " with the profile '" +
-                   security.dir + "' failed: " + dds_strretcode(handle) +
-                   " (Cyclone's log above says why)");
+                   security.dir + "' failed: " + dds_strretcode(handle) + " (Cyclone's log above says why)");
   auto d = std::make_shared<ExplicitDomain>(handle, fragment);
   live[id] = d;
   return d;
@@ -60,12 +72,14 @@ std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& sec
 // in the permissions, a signature that does not verify) fails with DDS_RETCODE_ERROR; Cyclone logs the
 // plugin's reason on its own log (stderr with the shipped configurations).
 dds_entity_t create_participant(dds_domainid_t id, const std::optional<Security>& security) {
+  if (!security) check_not_secured(id == DDS_DOMAIN_DEFAULT ? 0 : id);
   const dds_entity_t pp = dds_create_participant(id, nullptr, nullptr);
   if (pp < 0 && security)
-    throw DdsError("DDS Security refused the participant of identity '" + security->identity +
-                   "' with the profile '" + security->dir + "' (" + dds_strretcode(pp) +
-                   "): an expired or foreign certificate, an identity without a grant in the permissions, or a "
-                   "governance/permissions document whose signature does not verify; Cyclone's log says which");
+    throw DdsError(
+        "DDS Security refused the participant of identity '" + security->identity + "' with the profile '" +
+        security->dir + "' (" + dds_strretcode(pp) +
+        "): an expired or foreign certificate, an identity without a grant in the permissions, or a "
+        "governance/permissions document whose signature does not verify; Cyclone's log says which");
   return pp;
 }
 

@@ -1,9 +1,9 @@
 #include "seatpan/dds/log.hpp"
 
 #include <fmt/chrono.h>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <atomic>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -28,7 +28,8 @@ std::atomic<int> threshold{1};
 void set_log_level(std::string_view level) {
   const int r = rank(level);
   if (r < 0)
-    throw std::invalid_argument("log level '" + std::string(level) + "' is not one of debug, info, warn, error");
+    throw std::invalid_argument("log level '" + std::string(level) +
+                                "' is not one of debug, info, warn, error");
   threshold = r;
 }
 

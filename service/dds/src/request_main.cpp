@@ -171,7 +171,8 @@ int main(int argc, char** argv) {
     const auto no_service = [&](std::string_view what) {
       fmt::print(stderr,
                  "seatpan-request: no seatpan-service matched on {} within {} s; {} (is one running on this "
-                 "domain with the same CYCLONEDDS_URI and --security profile? --wait keeps waiting for one, up to --timeout)\n",
+                 "domain with the same CYCLONEDDS_URI and --security profile? --wait keeps waiting for one, "
+                 "up to --timeout)\n",
                  domain_name(domain_id), find_s, what);
       return kNoService;
     };

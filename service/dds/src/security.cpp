@@ -59,15 +59,16 @@ std::optional<Security> resolve_security(const std::optional<std::string>& dir_f
   check_path_text(s.dir, dir_origin);
   s.identity = identity ? *identity : default_identity;
   check_identity(s.identity, identity ? id_origin : "default identity");
-  const std::vector<std::string> files = {"identity_ca.pem",          "permissions_ca.pem",
-                                          "governance.p7s",           "permissions.p7s",
-                                          s.identity + "_cert.pem",   s.identity + "_key.pem"};
+  const std::vector<std::string> files = {"identity_ca.pem",        "permissions_ca.pem",
+                                          "governance.p7s",         "permissions.p7s",
+                                          s.identity + "_cert.pem", s.identity + "_key.pem"};
   for (const auto& f : files)
     if (!std::filesystem::is_regular_file(std::filesystem::path(s.dir) / f, ec))
-      throw std::invalid_argument(dir_origin + ": the security profile '" + s.dir + "' has no " + f +
-                                  (f.ends_with("_cert.pem") || f.ends_with("_key.pem")
-                                       ? " (no identity '" + s.identity + "'; --identity / SEATPAN_IDENTITY names it)"
-                                       : std::string(" (make the profile with scripts/dds-security DIR)")));
+      throw std::invalid_argument(
+          dir_origin + ": the security profile '" + s.dir + "' has no " + f +
+          (f.ends_with("_cert.pem") || f.ends_with("_key.pem")
+               ? " (no identity '" + s.identity + "'; --identity / SEATPAN_IDENTITY names it)"
+               : std::string(" (make the profile with scripts/dds-security DIR)")));
   return s;
 }
 
@@ -77,19 +78,32 @@ std::string security_config_xml(const Security& s) {
          "<Authentication>"
          "<Library path=\"dds_security_auth\" initFunction=\"init_authentication\" "
          "finalizeFunction=\"finalize_authentication\"/>"
-         "<IdentityCA>" + d + "identity_ca.pem</IdentityCA>"
-         "<IdentityCertificate>" + d + s.identity + "_cert.pem</IdentityCertificate>"
-         "<PrivateKey>" + d + s.identity + "_key.pem</PrivateKey>"
+         "<IdentityCA>" +
+         d +
+         "identity_ca.pem</IdentityCA>"
+         "<IdentityCertificate>" +
+         d + s.identity +
+         "_cert.pem</IdentityCertificate>"
+         "<PrivateKey>" +
+         d + s.identity +
+         "_key.pem</PrivateKey>"
          "</Authentication>"
          "<AccessControl>"
          "<Library path=\"dds_security_ac\" initFunction=\"init_access_control\" "
          "finalizeFunction=\"finalize_access_control\"/>"
-         "<PermissionsCA>" + d + "permissions_ca.pem</PermissionsCA>"
-         "<Governance>" + d + "governance.p7s</Governance>"
-         "<Permissions>" + d + "permissions.p7s</Permissions>"
+         "<PermissionsCA>" +
+         d +
+         "permissions_ca.pem</PermissionsCA>"
+         "<Governance>" +
+         d +
+         "governance.p7s</Governance>"
+         "<Permissions>" +
+         d +
+         "permissions.p7s</Permissions>"
          "</AccessControl>"
          "<Cryptographic>"
-         "<Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" finalizeFunction=\"finalize_crypto\"/>"
+         "<Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" "
+         "finalizeFunction=\"finalize_crypto\"/>"
          "</Cryptographic>"
          "</Security></Domain></CycloneDDS>";
 }

@@ -45,8 +45,7 @@ std::string environment_origin(const CLI::App& cli, const CLI::Error& error) {
     if (!bindable(opt) || from_flag(cli, opt) || opt->count() == 0) continue;
     const std::string var = env_of(opt);
     const char* value = std::getenv(var.c_str());
-    if (value && what.find("--" + opt->get_lnames().front()) != std::string::npos)
-      return var + "=" + value;
+    if (value && what.find("--" + opt->get_lnames().front()) != std::string::npos) return var + "=" + value;
   }
   return {};
 }

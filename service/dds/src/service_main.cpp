@@ -125,18 +125,20 @@ int main(int argc, char** argv) {
     config.domain = dds::resolve_domain(domain);
     dds::set_log_level(log_level);
     config.security = dds::resolve_security(
-        security_dir, cli.get_option("--identity")->count() ? std::optional(identity) : std::nullopt, "service");
+        security_dir, cli.get_option("--identity")->count() ? std::optional(identity) : std::nullopt,
+        "service");
     if (config.security && config.domain == DDS_DOMAIN_DEFAULT) config.domain = 0;  // see domain.hpp
     if (config.store_path.empty())
       throw std::invalid_argument("neither XDG_STATE_HOME nor HOME is set: give --store or SEATPAN_STORE");
     if (cli.get_option("--store")->count() == 0)  // the default place is ours to create
       std::filesystem::create_directories(std::filesystem::path(config.store_path).parent_path());
-    dds::log_event("info", "config",
-                   {{"domain", config.domain == DDS_DOMAIN_DEFAULT ? nlohmann::json("CYCLONEDDS_URI's, else 0")
-                                                                   : nlohmann::json(config.domain)},
-                    {"security", config.security ? config.security->dir + " as " + config.security->identity
-                                                 : std::string("off")},
-                    {"settings", dds::effective_settings(cli)}});
+    dds::log_event(
+        "info", "config",
+        {{"domain", config.domain == DDS_DOMAIN_DEFAULT ? nlohmann::json("CYCLONEDDS_URI's, else 0")
+                                                        : nlohmann::json(config.domain)},
+         {"security",
+          config.security ? config.security->dir + " as " + config.security->identity : std::string("off")},
+         {"settings", dds::effective_settings(cli)}});
     dds::Service service(
         config, [](const app::JobSpec& spec, const app::ProgressFn& progress,
                    const std::atomic<bool>* cancel) { return app::run_job(spec, progress, cancel); });

@@ -63,8 +63,8 @@ struct ServiceLink::Impl {
   dds::Client client;
 };
 
-ServiceLink::ServiceLink(std::optional<int> domain, std::string client_id, std::optional<std::string> security,
-                         std::optional<std::string> identity)
+ServiceLink::ServiceLink(std::optional<int> domain, std::string client_id,
+                         std::optional<std::string> security, std::optional<std::string> identity)
     : domain_(static_cast<int>(dds::resolve_domain(domain))) {
   const auto profile = dds::resolve_security(security, identity, "client");
   if (profile && domain_ == static_cast<int>(DDS_DOMAIN_DEFAULT)) domain_ = 0;  // see dds/domain.hpp

@@ -110,7 +110,9 @@ std::string run_local(const std::string& job_json, const py::object& progress) {
 // One DDS participant for the seatpan package; a mutex keeps Python threads from sharing it at once.
 class Link {
  public:
-  Link(std::optional<int> domain, const std::string& client_id) : link_(domain, client_id) {}
+  Link(std::optional<int> domain, const std::string& client_id, std::optional<std::string> security,
+       std::optional<std::string> identity)
+      : link_(domain, client_id, std::move(security), std::move(identity)) {}
 
   std::optional<int> domain() const {
     return link_.domain() < 0 ? std::nullopt : std::optional<int>(link_.domain());

@@ -53,7 +53,8 @@ std::string default_client_id();
 class Client {
  public:
   // With `security` (resolve_security), the participant authenticates with that profile's identity.
-  Client(dds_domainid_t domain, std::string client_id, const std::optional<Security>& security = std::nullopt);
+  Client(dds_domainid_t domain, std::string client_id,
+         const std::optional<Security>& security = std::nullopt);
   // Not copyable or movable: the result and progress topics' filters point at client_id_.
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
