@@ -93,7 +93,7 @@ const Case kCases[] = {
      [](auto& r) { r.points = 1001; }},  // the job schema's limit + 1
     {"zero xtol", "xtol_deg", [](auto& r) { r.xtol_deg = 0; }},
     {"zero maxeval", "maxeval", [](auto& r) { r.maxeval = 0; }},
-    {"too many evaluations", "maxeval", [](auto& r) { r.maxeval = seatpan_MAX_EVALUATIONS + 1; }},
+    {"too many evaluations", "maxeval", [](auto& r) { r.maxeval = seatpan_EVALUATIONS_BOUND + 1; }},
 };
 
 TEST(RequestSpec, EveryMalformedFieldIsRejectedByName) {

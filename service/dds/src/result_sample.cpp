@@ -66,7 +66,7 @@ ResultSample::ResultSample(const Answer& a, const Correlation& c, const ServiceI
   evaluations_.reserve(r.evaluations.size());
   for (const auto& e : r.evaluations)
     evaluations_.push_back({e.angle_deg, e.objective, e.stht_peak, e.disc_pressure_max_mpa});
-  point_to(s_.evaluations, evaluations_, seatpan_MAX_EVALUATIONS, "evaluations");
+  point_to(s_.evaluations, evaluations_, seatpan_EVALUATIONS_BOUND, "evaluations");
   stht_frequency_ = r.stht_frequency_hz;
   point_to(s_.stht_frequency_hz, stht_frequency_, seatpan_MAX_POINTS, "stht_frequency_hz");
   stht_ = r.stht;

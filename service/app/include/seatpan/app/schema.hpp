@@ -250,7 +250,7 @@ inline const auto kFields = std::tuple{
                .max = 500,
                .help = "maximum number of model evaluations",
                .reason = "every evaluated point is in the result, and a DDS result carries at most 500 "
-                         "(IDL MAX_EVALUATIONS)",
+                         "(IDL EVALUATIONS_BOUND)",
                .at = [](JobSpec& s) -> int& { return s.maxeval; }},
 };
 
