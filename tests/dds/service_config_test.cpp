@@ -165,6 +165,10 @@ TEST_F(SecurityProfile, MissingFileIsNamed) {
     EXPECT_NE(std::string(e.what()).find("governance.p7s"), std::string::npos) << e.what();
   }
   EXPECT_THROW(resolve_security(std::nullopt, "client", "client"), std::invalid_argument);  // no dir
+  {
+    ScopedEnv only_identity("SEATPAN_IDENTITY", "client");  // an identity alone is a mistake, not "unsecured"
+    EXPECT_THROW(resolve_security(std::nullopt, std::nullopt, "client"), std::invalid_argument);
+  }
   EXPECT_THROW(resolve_security(dir_.string(), "../client", "client"), std::invalid_argument);
 }
 

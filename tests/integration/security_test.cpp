@@ -8,11 +8,14 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "seatpan/dds/client.hpp"
 #include "seatpan/dds/domain.hpp"
+#include "seatpan/dds/qos_profiles.hpp"
 #include "seatpan/dds/security.hpp"
 #include "service_fixture.hpp"
 
@@ -143,6 +146,50 @@ TEST_F(SecurityTest, EachIdentityGetsOnlyItsGrantedEndpoints) {
               DDS_RETCODE_NOT_ALLOWED_BY_SECURITY);
     EXPECT_GT(dds_create_writer(pp, service.result_topic.get(), nullptr, nullptr), 0);  // granted
   }
+}
+
+// A genuine client certificate with permissions it wrote itself (granting everything, signed by a CA it
+// trusts, here profile/rogue's): its own plugins let it create a DesignResult writer, but the peers check
+// its permissions against the genuine permissions CA and never match it.
+TEST_F(SecurityTest, ClientWithSelfMadePermissionsIsNotMatched) {
+  start_service({"--security", profile_});
+  ASSERT_FALSE(HasFatalFailure());
+  const auto forged = dir_ / "forged";
+  std::filesystem::copy(profile_, forged, std::filesystem::copy_options::recursive);
+  for (const char* f : {"permissions_ca.pem", "governance.p7s", "permissions.p7s"})
+    std::filesystem::copy_file(std::filesystem::path(profile_) / "rogue" / f, forged / f,
+                               std::filesystem::copy_options::overwrite_existing);
+  // A genuine client waiting for a result: a reader of DesignResult on the domain.
+  auto victim = std::async(std::launch::async, [&] {
+    return request({"--security", profile_, "--client-id", "victim", "--await", "v-1", "--timeout", "10"},
+                   30);
+  });
+  const dds::Domain d(static_cast<dds_domainid_t>(domain()),
+                      dds::resolve_security(forged.string(), "client", "client"));
+  const dds_entity_t pp = d.participant.get();
+  // The QoS of the genuine endpoints, so that only security can stand in the way of a match.
+  dds::Qos result_qos, request_qos, status_qos;
+  dds::set_result_qos(result_qos.get());
+  dds::set_request_qos(request_qos.get());
+  dds::set_status_qos(status_qos.get());
+  const dds_entity_t results = dds_create_writer(pp, d.result_topic.get(), result_qos.get(), nullptr);
+  const dds_entity_t requests = dds_create_writer(pp, d.request_topic.get(), request_qos.get(), nullptr);
+  const dds_entity_t statuses = dds_create_reader(pp, d.status_topic.get(), status_qos.get(), nullptr);
+  ASSERT_GT(results, 0) << "the self-made grant should allow the writer locally";
+  ASSERT_GT(requests, 0);
+  ASSERT_GT(statuses, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(6));  // discovery and handshakes take well under 2 s
+  dds_publication_matched_status_t pub{};
+  ASSERT_EQ(dds_get_publication_matched_status(results, &pub), DDS_RETCODE_OK);
+  EXPECT_EQ(pub.total_count, 0u) << "a DesignResult writer of a forged grant matched a genuine client";
+  ASSERT_EQ(dds_get_publication_matched_status(requests, &pub), DDS_RETCODE_OK);
+  EXPECT_EQ(pub.total_count, 0u) << "a DesignRequest writer of a forged grant matched the service";
+  dds_subscription_matched_status_t sub{};
+  ASSERT_EQ(dds_get_subscription_matched_status(statuses, &sub), DDS_RETCODE_OK);
+  EXPECT_EQ(sub.total_count, 0u) << "a reader of a forged grant matched the service's status writer";
+  EXPECT_NE(victim.get().exit_code, 0);  // the victim received nothing
+  // Control: the genuine client is served by the same service meanwhile.
+  EXPECT_EQ(request(job({"--security", profile_})).exit_code, 0);
 }
 
 TEST_F(SecurityTest, TamperedPermissionsAreRefused) {

@@ -45,7 +45,7 @@ std::optional<Security> resolve_security(const std::optional<std::string>& dir_f
   const auto identity = id_from_flag ? identity_flag : env("SEATPAN_IDENTITY");
   const std::string id_origin = id_from_flag ? "--identity" : "SEATPAN_IDENTITY";
   if (!dir) {
-    if (id_from_flag) throw std::invalid_argument("--identity needs --security DIR (or SEATPAN_SECURITY)");
+    if (identity) throw std::invalid_argument(id_origin + " needs --security DIR (or SEATPAN_SECURITY)");
     return std::nullopt;
   }
   Security s;
