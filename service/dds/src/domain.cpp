@@ -45,10 +45,9 @@ void check_not_secured(dds_domainid_t id) {
 }
 
 std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& security) {
-  auto& live = secured_live;
   const std::string fragment = security_config_xml(security);
   std::lock_guard lock(secured_mutex);
-  if (auto d = live[id].lock()) {
+  if (auto d = secured_live[id].lock()) {
     if (d->fragment != fragment)
       throw std::invalid_argument("DDS domain " + std::to_string(id) +
                                   " is already in use in this process with another security identity");
@@ -64,7 +63,7 @@ std::shared_ptr<void> make_secured_domain(dds_domainid_t id, const Security& sec
     throw DdsError("DDS Security: creating domain " + std::to_string(id) + " with the profile '" +
                    security.dir + "' failed: " + dds_strretcode(handle) + " (Cyclone's log above says why)");
   auto d = std::make_shared<ExplicitDomain>(handle, fragment);
-  live[id] = d;
+  secured_live[id] = d;
   return d;
 }
 

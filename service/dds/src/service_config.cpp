@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "seatpan/dds/log.hpp"
+#include "seatpan/dds/security.hpp"
+
 namespace seatpan::dds {
 
 namespace {
@@ -69,6 +72,34 @@ nlohmann::json effective_settings(const CLI::App& cli) {
     out[opt->get_lnames().front()] = entry;
   }
   return out;
+}
+
+void add_config_options(CLI::App& cli, ServiceFlags& flags) {
+  cli.add_option("--security", flags.security_dir,
+                 "DDS Security profile directory (scripts/dds-security); default: unsecured");
+  cli.add_option("--identity", flags.identity,
+                 "identity in the --security profile (NAME_cert.pem, NAME_key.pem)");
+  cli.add_option("--log-level", flags.log_level, "log lines below this level are dropped")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
+  bind_environment(cli);
+}
+
+void apply_config(const CLI::App& cli, const ServiceFlags& flags, ServiceConfig& config) {
+  set_log_level(flags.log_level);
+  const bool identity_given = cli.get_option("--identity")->count() > 0;
+  config.security = resolve_security(
+      flags.security_dir, identity_given ? std::optional(flags.identity) : std::nullopt, "service");
+  if (config.security && config.domain == DDS_DOMAIN_DEFAULT) config.domain = 0;  // see domain.hpp
+  if (config.store_path.empty())
+    throw std::invalid_argument("neither XDG_STATE_HOME nor HOME is set: give --store or SEATPAN_STORE");
+  if (cli.get_option("--store")->count() == 0)  // the default place is ours to create
+    std::filesystem::create_directories(std::filesystem::path(config.store_path).parent_path());
+  log_event("info", "config",
+            {{"domain", config.domain == DDS_DOMAIN_DEFAULT ? nlohmann::json("CYCLONEDDS_URI's, else 0")
+                                                            : nlohmann::json(config.domain)},
+             {"security", config.security ? config.security->dir + " as " + config.security->identity
+                                          : std::string("off")},
+             {"settings", effective_settings(cli)}});
 }
 
 std::string default_store_path() {

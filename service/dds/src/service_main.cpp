@@ -3,7 +3,6 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -51,9 +50,7 @@ int main(int argc, char** argv) {
   config.max_queue = 64;
   config.store_path = dds::default_store_path();
   std::string meshes = "coarse,default,fine";
-  std::optional<std::string> security_dir;
-  std::string identity = "service";
-  std::string log_level = "info";
+  dds::ServiceFlags flags;
   cli.add_option("--domain", domain, "DDS domain id (default: $SEATPAN_DOMAIN, else Cyclone's default)");
   cli.add_option("--workers", config.workers, "worker threads (default: number of cores)")
       ->check(CLI::Range(1, 256));
@@ -87,13 +84,8 @@ int main(int argc, char** argv) {
   cli.add_option("--job-delay", config.job_delay_s,
                  "fault injection for tests: cancellable pause per job, seconds")
       ->check(CLI::NonNegativeNumber);
-  cli.add_option("--security", security_dir,
-                 "DDS Security profile directory (scripts/dds-security); default: unsecured");
-  cli.add_option("--identity", identity, "identity in the --security profile (NAME_cert.pem, NAME_key.pem)");
-  cli.add_option("--log-level", log_level, "log lines below this level are dropped")
-      ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
-  // Every flag above also reads SEATPAN_<FLAG> (service_config.hpp): flag > environment > default.
-  dds::bind_environment(cli);
+  // --security, --identity, --log-level; then every flag also reads SEATPAN_<FLAG> (service_config.hpp).
+  dds::add_config_options(cli, flags);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -123,22 +115,7 @@ int main(int argc, char** argv) {
   try {
     config.policy.allowed_meshes = split_meshes(meshes);
     config.domain = dds::resolve_domain(domain);
-    dds::set_log_level(log_level);
-    config.security = dds::resolve_security(
-        security_dir, cli.get_option("--identity")->count() ? std::optional(identity) : std::nullopt,
-        "service");
-    if (config.security && config.domain == DDS_DOMAIN_DEFAULT) config.domain = 0;  // see domain.hpp
-    if (config.store_path.empty())
-      throw std::invalid_argument("neither XDG_STATE_HOME nor HOME is set: give --store or SEATPAN_STORE");
-    if (cli.get_option("--store")->count() == 0)  // the default place is ours to create
-      std::filesystem::create_directories(std::filesystem::path(config.store_path).parent_path());
-    dds::log_event(
-        "info", "config",
-        {{"domain", config.domain == DDS_DOMAIN_DEFAULT ? nlohmann::json("CYCLONEDDS_URI's, else 0")
-                                                        : nlohmann::json(config.domain)},
-         {"security",
-          config.security ? config.security->dir + " as " + config.security->identity : std::string("off")},
-         {"settings", dds::effective_settings(cli)}});
+    dds::apply_config(cli, flags, config);  // logs every effective setting and its origin
     dds::Service service(
         config, [](const app::JobSpec& spec, const app::ProgressFn& progress,
                    const std::atomic<bool>* cancel) { return app::run_job(spec, progress, cancel); });

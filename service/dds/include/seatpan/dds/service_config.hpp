@@ -3,7 +3,10 @@
 // wins over its environment variable (--max-queue <- SEATPAN_MAX_QUEUE), the variable over the
 // default; the service logs every effective setting with where it came from (docs/deploy.md).
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+
+#include "seatpan/dds/service.hpp"
 
 namespace CLI {
 class App;
@@ -11,6 +14,21 @@ class Error;
 }  // namespace CLI
 
 namespace seatpan::dds {
+
+// The service's own settings besides ServiceConfig's fields.
+struct ServiceFlags {
+  std::optional<std::string> security_dir;
+  std::string identity = "service";
+  std::string log_level = "info";
+};
+
+// Adds --security, --identity and --log-level, then binds every option of `cli` to its variable
+// (bind_environment): call after all other options are declared.
+void add_config_options(CLI::App& cli, ServiceFlags& flags);
+
+// After parse, with config.domain resolved: sets the log level and the security profile, creates the
+// default store directory, and logs the `config` line. Throws std::invalid_argument for a bad setting.
+void apply_config(const CLI::App& cli, const ServiceFlags& flags, ServiceConfig& config);
 
 // The variable of a long flag: "--max-queue" -> "SEATPAN_MAX_QUEUE".
 std::string env_name(const std::string& flag);
