@@ -11,7 +11,7 @@ namespace seatpan::cli {
 
 void register_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "write the model as ParaView .vtu or CalculiX .inp");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::angle});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::angle});
   auto format = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto modes = std::make_shared<int>(10);

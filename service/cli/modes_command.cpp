@@ -9,7 +9,7 @@ namespace seatpan::cli {
 
 void register_modes(CLI::App& app) {
   auto* cmd = app.add_subcommand("modes", "natural frequencies of the prestressed seated model");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::angle});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::angle});
   auto count = std::make_shared<int>(10);
   auto preload = std::make_shared<std::string>("on");
   cmd->add_option("--count", *count, "number of modes")->capture_default_str()->check(CLI::Range(1, 200));

@@ -12,8 +12,8 @@ namespace seatpan::cli {
 void register_optimize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "find the seat-pan angle minimising the weighted STHT + disc-pressure objective");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::range, app::Group::weights,
-                                        app::Group::excitation, app::Group::search});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::range,
+                                        app::Group::weights, app::Group::excitation, app::Group::search});
   cmd->callback([c] {
     const auto& s = c->spec;
     const auto r = app::run_job(s, [meter = app::ProgressMeter()](const app::Progress& p) {

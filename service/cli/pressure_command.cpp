@@ -9,7 +9,8 @@ namespace seatpan::cli {
 
 void register_pressure(CLI::App& app) {
   auto* cmd = app.add_subcommand("pressure", "nucleus pulposus pressure per disc: static, dynamic, maximum");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::angle, app::Group::excitation});
+  const auto c =
+      add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::angle, app::Group::excitation});
   cmd->callback([c] {
     const auto& spec = c->spec;
     app::validate(spec);

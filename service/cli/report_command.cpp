@@ -58,7 +58,7 @@ double or_inf(double v) { return std::isnan(v) ? INFINITY : v; }
 void register_report(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("report", "the paper's Figs. 4-6 as images, mode shapes as .vtu, and a summary");
-  const auto c = add_job_options(*cmd, {app::Group::model});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat});
   auto out = std::make_shared<std::string>();
   auto step = std::make_shared<double>(2.0);
   auto vtu_modes = std::make_shared<int>(4);

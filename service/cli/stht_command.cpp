@@ -9,7 +9,8 @@ namespace seatpan::cli {
 
 void register_stht(CLI::App& app) {
   auto* cmd = app.add_subcommand("stht", "seat-to-head transmissibility for vertical seat vibration");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::angle, app::Group::excitation});
+  const auto c =
+      add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::angle, app::Group::excitation});
   auto csv = std::make_shared<bool>(false);
   // One output format: CSV and JSON are both the whole curve, so asking for both is an error.
   cmd->add_flag("--csv", *csv, "print the curve as CSV")->excludes("--json");

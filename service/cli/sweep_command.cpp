@@ -16,7 +16,8 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 void register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "evaluate a grid of seat-pan angles (STHT peak, disc pressure, J)");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::weights, app::Group::excitation});
+  const auto c = add_job_options(
+      *cmd, {app::Group::model, app::Group::seat, app::Group::weights, app::Group::excitation});
   struct Grid {
     double from_deg = 0.0, to_deg = 0.0, step_deg = 0.0;
   };

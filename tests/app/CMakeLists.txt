@@ -1,6 +1,12 @@
-add_executable(app_tests job_spec_test.cpp run_job_test.cpp schema_test.cpp progress_meter_test.cpp)
+add_executable(app_tests job_spec_test.cpp run_job_test.cpp schema_test.cpp progress_meter_test.cpp
+                         seat_fields_test.cpp)
 target_link_libraries(app_tests PRIVATE seatpan_app seatpan_test_main)
 target_compile_definitions(app_tests PRIVATE SEATPAN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+if(TARGET seatpan)
+  # seat_fields_test.cpp runs the `seatpan` program (its STHT against the spine's evaluation).
+  target_compile_definitions(app_tests PRIVATE SEATPAN_CLI_EXE="$<TARGET_FILE:seatpan>")
+  add_dependencies(app_tests seatpan)
+endif()
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
                      TEST_FILTER "JobSpec*:JobSchema*:Progress*" PROPERTIES LABELS "unit")
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."

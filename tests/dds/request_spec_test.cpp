@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <set>
 
 #include "seatpan/app/schema.hpp"
 #include "seatpan/dds/request_spec.hpp"
@@ -65,7 +66,7 @@ const Case kCases[] = {
     {"empty model", "model", [](auto& r) { r.model[0] = '\0'; }},
     {"unknown mesh", "mesh", [](auto& r) { std::strcpy(r.mesh, "ultra"); }},
     {"unknown occupant", "occupant", [](auto& r) { std::strcpy(r.occupant, "m99"); }},
-    {"unknown seat contact", "seat_contact", [](auto& r) { std::strcpy(r.seat_contact, "cushion"); }},
+    {"unknown seat contact", "seat_contact", [](auto& r) { std::strcpy(r.seat_contact, "sofa"); }},
     {"seat contact with a space", "seat_contact", [](auto& r) { std::strcpy(r.seat_contact, "ti ssue"); }},
     {"unknown calibration", "calibration", [](auto& r) { std::strcpy(r.calibration, "standing"); }},
     {"calibration with a seat contact", "calibration",
@@ -192,6 +193,111 @@ TEST(RequestSpec, ContentKeySeparatesDifferentJobsOnly) {
   EXPECT_NE(seatpan::dds::content_key(a), seatpan::dds::content_key(c));
 }
 
+// The seat's fields travel both ways; an optional one is its has_ flag and value, unset both 0.
+TEST(RequestSpec, SeatFieldsTravelBothWays) {
+  seatpan::app::JobSpec spec;
+  spec.seat_contact = seatpan::app::SeatContact::cushion;
+  spec.back_angle_deg = 30.0;
+  spec.lumbar_support_mm = 20.0;
+  spec.cushion_stiffness_n_per_mm3 = 6e-4;
+  spec.cushion_damping_n_s_per_mm3 = 5e-6;
+  spec.spine_share = 0.0;  // set to 0 (Hamaoui's share), not unset
+  seatpan_DesignRequest r{};
+  seatpan::dds::fill_request(r, spec, "client-a", "req-1", 7);
+  EXPECT_TRUE(r.has_back_angle_deg && r.has_cushion_stiffness_n_per_mm3 &&
+              r.has_cushion_damping_n_s_per_mm3 && r.has_spine_share);
+  const auto back = seatpan::dds::spec_from_request(r, RequestPolicy{});
+  EXPECT_EQ(back.seat_contact, seatpan::app::SeatContact::cushion);
+  EXPECT_EQ(back.back_angle_deg, 30.0);
+  EXPECT_EQ(back.lumbar_support_mm, 20.0);
+  EXPECT_EQ(back.cushion_stiffness_n_per_mm3, 6e-4);
+  EXPECT_EQ(back.cushion_damping_n_s_per_mm3, 5e-6);
+  EXPECT_EQ(back.spine_share, 0.0);
+  EXPECT_EQ(seatpan::dds::content_key(back), seatpan::dds::content_key(spec));
+
+  // Unset travels as flag and value 0; a value without its flag would be ignored: refused.
+  seatpan_DesignRequest plain{};
+  seatpan::dds::fill_request(plain, seatpan::app::JobSpec{}, "client-a", "req-2", 8);
+  EXPECT_FALSE(plain.has_back_angle_deg || plain.has_cushion_stiffness_n_per_mm3 ||
+               plain.has_cushion_damping_n_s_per_mm3 || plain.has_spine_share);
+  EXPECT_EQ(plain.back_angle_deg, 0.0);
+  EXPECT_EQ(plain.spine_share, 0.0);
+  const auto unset = seatpan::dds::spec_from_request(plain, RequestPolicy{});
+  EXPECT_FALSE(unset.back_angle_deg || unset.cushion_stiffness_n_per_mm3 ||
+               unset.cushion_damping_n_s_per_mm3 || unset.spine_share);
+  const std::function<void(seatpan_DesignRequest&)> without_flag[] = {
+      [](auto& q) { q.back_angle_deg = 30.0; },
+      [](auto& q) { q.cushion_stiffness_n_per_mm3 = 6e-4; },
+      [](auto& q) { q.cushion_damping_n_s_per_mm3 = 5e-6; },
+      [](auto& q) { q.spine_share = 0.2; },
+  };
+  const char* names[] = {"'back_angle_deg'", "'cushion_stiffness_n_per_mm3'", "'cushion_damping_n_s_per_mm3'",
+                         "'spine_share'"};
+  for (std::size_t i = 0; i < std::size(without_flag); ++i) {
+    auto q = plain;
+    without_flag[i](q);
+    const std::string msg = [&] {
+      try {
+        seatpan::dds::spec_from_request(q, RequestPolicy{});
+      } catch (const InvalidRequest& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    }();
+    EXPECT_NE(msg.find(names[i]), std::string::npos) << msg;
+    EXPECT_NE(msg.find("without has_"), std::string::npos) << msg;
+  }
+  // The limits and rules are the job schema's (one validator): a backrest of 70 deg, a support without one.
+  auto steep = r;
+  steep.back_angle_deg = 70.0;
+  EXPECT_THROW(seatpan::dds::spec_from_request(steep, RequestPolicy{}), InvalidRequest);
+  auto support_alone = r;
+  support_alone.has_back_angle_deg = false, support_alone.back_angle_deg = 0.0;
+  EXPECT_THROW(seatpan::dds::spec_from_request(support_alone, RequestPolicy{}), InvalidRequest);
+}
+
+// A request from a client that predates the seat fields arrives with them all 0 / false (appendable): it
+// is today's job, with the content key such a request had before the fields existed, so a result stored
+// then is still found. Two requests that differ only in the back angle (or any seat field) never share a
+// stored result.
+TEST(RequestSpec, OldRequestsKeepTheirKeyAndSeatFieldsSeparateStoredResults) {
+  auto r = good_request();
+  std::strcpy(r.model, "fe");
+  r.seat_contact[0] = '\0', r.calibration[0] = '\0';  // the oldest client: none of the appended members
+  const auto old_client = seatpan::dds::spec_from_request(r, RequestPolicy{});
+  EXPECT_FALSE(old_client.back_angle_deg);
+  EXPECT_EQ(old_client.lumbar_support_mm, 0.0);
+  // The key format of the revision before the seat fields (fields in order, doubles in %a): unchanged.
+  EXPECT_EQ(seatpan::dds::content_key(old_client),
+            "v1;fe;coarse;m50;0x0p+0;0x0p+0;0x1.4p+2;0x1.18p+5;0x1.6666666666666p-1;0x1.3333333333333p-2;"
+            "0x1.999999999999ap-4;0x1p-1;0x1.4p+4;120;0x1.999999999999ap-4;default;25;r" +
+                std::to_string(seatpan::app::kResultsRevision));
+  std::set<std::string> keys{seatpan::dds::content_key(old_client)};
+  const std::function<void(seatpan_DesignRequest&)> seat[] = {
+      [](auto& q) { q.has_back_angle_deg = true, q.back_angle_deg = 30.0; },
+      [](auto& q) { q.has_back_angle_deg = true, q.back_angle_deg = std::nextafter(30.0, 31.0); },
+      [](auto& q) { q.has_back_angle_deg = true, q.back_angle_deg = 30.0, q.lumbar_support_mm = 20.0; },
+      [](auto& q) { std::strcpy(q.seat_contact, "cushion"); },
+      [](auto& q) {
+        std::strcpy(q.seat_contact, "cushion"), q.has_cushion_stiffness_n_per_mm3 = true,
+                                                q.cushion_stiffness_n_per_mm3 = 6e-4;
+      },
+      [](auto& q) {
+        std::strcpy(q.seat_contact, "cushion"), q.has_cushion_damping_n_s_per_mm3 = true,
+                                                q.cushion_damping_n_s_per_mm3 = 6e-6;
+      },
+      [](auto& q) { q.has_spine_share = true, q.spine_share = 0.0; },
+      [](auto& q) { q.has_spine_share = true, q.spine_share = 0.2; },
+  };
+  for (const auto& f : seat) {
+    auto q = r;
+    f(q);
+    EXPECT_TRUE(
+        keys.insert(seatpan::dds::content_key(seatpan::dds::spec_from_request(q, RequestPolicy{}))).second)
+        << "two different seats share a key";
+  }
+}
+
 std::string rejection(const seatpan_DesignRequest& r) {
   try {
     seatpan::dds::spec_from_request(r, RequestPolicy{});
@@ -230,6 +336,7 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
       {"points", [](auto& r, double v) { r.points = static_cast<std::uint32_t>(v); }},
       {"xtol_deg", [](auto& r, double v) { r.xtol_deg = v; }},
       {"maxeval", [](auto& r, double v) { r.maxeval = static_cast<std::uint32_t>(v); }},
+      {"lumbar_support_mm", [](auto& r, double v) { r.lumbar_support_mm = v; }},
   };
   struct Limits {
     std::string key;
@@ -264,13 +371,14 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
       spec.weight_stht = r.weight_stht, spec.weight_pressure = r.weight_pressure;
       spec.excitation = {r.rms_g, r.fmin_hz, r.fmax_hz, static_cast<int>(r.points)};
       spec.xtol_deg = r.xtol_deg, spec.maxeval = static_cast<int>(r.maxeval);
+      spec.lumbar_support_mm = r.lumbar_support_mm;
       const std::string job = job_rejection(spec);
       EXPECT_FALSE(service.empty()) << l.key << " = " << v << " accepted by the service";
       EXPECT_EQ(service, job) << l.key << " = " << v;
       EXPECT_NE(service.find("'" + l.key + "'"), std::string::npos) << service;
     }
   }
-  EXPECT_EQ(rows, 12);
+  EXPECT_EQ(rows, 13);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
 #include <string>
 
 namespace seatpan::app {
@@ -29,6 +31,14 @@ double get_number(const JobSpec& s, std::string_view key) {
   return v;
 }
 
+// The whole text as a number, else nothing.
+std::optional<double> number_of(std::string_view text) {
+  double v = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return v;
+}
+
 template <class T>
 CLI::Option* add(CLI::App& cmd, JobSpec& spec, const Field<T>& row) {
   const std::string flags(row.flags), help(row.help);
@@ -46,6 +56,24 @@ CLI::Option* add(CLI::App& cmd, JobSpec& spec, const Field<T>& row) {
             flags, [&spec, &row](const std::string& v) { row.at(spec) = *parse<T>(v); }, help)
         ->check(names)
         ->default_str(std::string(name(row.of(spec))));
+  } else if constexpr (Field<T>::optional_number) {
+    // A number (its limits are validate()'s), or "none" for unset (what the row's `unset` says: no
+    // backrest, the data file's value), which also overrides a job file's value.
+    CLI::Validator number_or_none(
+        [key = row.key](std::string& v) -> std::string {
+          return v == "none" || number_of(v)
+                     ? std::string()
+                     : fmt::format("invalid field '{}': '{}' is neither a number nor none", key, v);
+        },
+        "");
+    return cmd
+        .add_option_function<std::string>(
+            flags,
+            [&spec, &row](const std::string& v) { row.at(spec) = v == "none" ? std::nullopt : number_of(v); },
+            help)
+        ->check(number_or_none)
+        ->type_name("FLOAT|none")
+        ->default_str("none: " + std::string(row.unset));
   } else {
     return cmd.add_option(flags, row.at(spec), help)->capture_default_str();
   }

@@ -112,7 +112,12 @@ void to_json(json& j, const JobSpec& s) {
   for_each_field([&](const auto& row) {
     if (row.json.empty()) return;
     if (custom_body && row.key == "occupant") return;  // the preset is not used: it is not written
-    j[json::json_pointer(std::string(row.json))] = row.of(s);
+    const json::json_pointer p{std::string(row.json)};
+    if constexpr (Field<std::decay_t<decltype(row.of(s))>>::optional_number) {
+      if (row.of(s)) j[p] = *row.of(s);  // unset: not written
+    } else {
+      j[p] = row.of(s);
+    }
   });
 }
 
@@ -158,6 +163,11 @@ template <class T>
 void read(const json& v, const Field<T>& row, JobSpec& s) {
   if constexpr (std::is_same_v<T, double>) {
     if (!v.is_number()) reject(row.key, "must be a number");
+    row.at(s) = v.get<double>();
+  } else if constexpr (Field<T>::optional_number) {
+    // null is unset, as a missing key is.
+    if (v.is_null()) return;
+    if (!v.is_number()) reject(row.key, fmt::format("must be a number, or null for {}", row.unset));
     row.at(s) = v.get<double>();
   } else if constexpr (std::is_same_v<T, int>) {
     if (!v.is_number_integer()) reject(row.key, "must be an integer");

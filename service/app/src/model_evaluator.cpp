@@ -24,6 +24,11 @@ spine::SpineModel build_model(const JobSpec& spec, double angle_deg) {
   s.mesh = name(spec.mesh);
   s.seat_contact = name(spec.seat_contact);
   s.calibration = name(spec.calibration);
+  s.back_angle_deg = spec.back_angle_deg;
+  s.lumbar_support_mm = spec.lumbar_support_mm;
+  s.cushion_stiffness_n_per_mm3 = spec.cushion_stiffness_n_per_mm3;
+  s.cushion_damping_n_s_per_mm3 = spec.cushion_damping_n_s_per_mm3;
+  s.spine_share = spec.spine_share;
   return spine::build_spine_model(s);
 }
 
@@ -65,11 +70,12 @@ optimizer::Metrics ModelEvaluator::evaluate(const optimizer::DesignPoint& point)
 std::string ModelEvaluator::name() const {
   if (spec_.model != Model::fe) return std::string(app::name(spec_.model));
   return fmt::format(
-      "fe/{}/{}{}{}", app::name(spec_.mesh),
+      "fe/{}/{}{}{}{}", app::name(spec_.mesh),
       spec_.body_mass_kg > 0 ? fmt::format("{:g}kg", spec_.body_mass_kg)
                              : std::string(app::name(spec_.occupant)),
       spec_.seat_contact == SeatContact::rigid ? "" : "/" + std::string(app::name(spec_.seat_contact)),
-      spec_.calibration == Calibration::none ? "" : "/" + std::string(app::name(spec_.calibration)));
+      spec_.calibration == Calibration::none ? "" : "/" + std::string(app::name(spec_.calibration)),
+      spec_.back_angle_deg ? fmt::format("/backrest{:g}", *spec_.back_angle_deg) : "");
 }
 
 }  // namespace seatpan::app

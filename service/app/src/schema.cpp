@@ -15,7 +15,9 @@ namespace {
 
 template <class T>
 std::string text_of(const T& v) {
-  if constexpr (Choice<T>)
+  if constexpr (Unset<T>::optional)
+    return v ? text_of(*v) : std::string("unset");
+  else if constexpr (Choice<T>)
     return std::string(name(v));
   else if constexpr (std::is_same_v<T, std::string>)
     return v;
@@ -45,10 +47,44 @@ void check_row(const Field<T>& row, const JobSpec& s) {
     if (!finite || !above || v > row.max)
       reject(row.key, fmt::format("must be within {}{} (got {})", limits_text(row),
                                   row.zero_unset ? ", or 0 for none" : "", text_of(v)));
+  } else if constexpr (Field<T>::optional_number) {
+    if (!v) return;
+    const double x = *v;
+    const bool above = row.lower == Lower::open ? x > row.min : x >= row.min;
+    if (!std::isfinite(x) || !above || x > row.max)
+      reject(row.key, fmt::format("must be within {}, or unset for {} (got {})", limits_text(row), row.unset,
+                                  text_of(x)));
   } else if constexpr (Choice<T>) {
     if (static_cast<std::size_t>(v) >= Names<T>::values.size())
       reject(row.key, fmt::format("is not one of {}", name_list<T>()));
   }
+}
+
+// The seat's fields: a lumbar support is part of a backrest, the foam is the cushion's, and a lumped
+// model has no seat (a value given for it would be ignored).
+void check_seat(const JobSpec& s) {
+  if (s.model != Model::fe) {
+    const auto refuse_set = [&](bool set, std::string_view key) {
+      if (set)
+        reject(key, fmt::format("applies to model fe only ({} has no seat): leave it unset", name(s.model)));
+    };
+    refuse_set(s.back_angle_deg.has_value(), "back_angle_deg");
+    refuse_set(s.lumbar_support_mm != 0.0, "lumbar_support_mm");
+    refuse_set(s.cushion_stiffness_n_per_mm3.has_value(), "cushion_stiffness_n_per_mm3");
+    refuse_set(s.cushion_damping_n_s_per_mm3.has_value(), "cushion_damping_n_s_per_mm3");
+    refuse_set(s.spine_share.has_value(), "spine_share");
+  }
+  if (s.lumbar_support_mm > 0.0 && !s.back_angle_deg)
+    reject("lumbar_support_mm",
+           fmt::format("{:g} mm needs a backrest: set back_angle_deg too (a lumbar support is part of one)",
+                       s.lumbar_support_mm));
+  for (const auto& [set, key] :
+       {std::pair{s.cushion_stiffness_n_per_mm3.has_value(), std::string_view("cushion_stiffness_n_per_mm3")},
+        std::pair{s.cushion_damping_n_s_per_mm3.has_value(),
+                  std::string_view("cushion_damping_n_s_per_mm3")}})
+    if (set && s.seat_contact != SeatContact::cushion)
+      reject(key,
+             fmt::format("is the cushion's foam: needs seat_contact cushion (got {})", name(s.seat_contact)));
 }
 
 void check_relations(const JobSpec& s) {
@@ -80,9 +116,12 @@ void check_relations(const JobSpec& s) {
     reject("fmax_hz", fmt::format("must be above fmin_hz ({:g} Hz)", s.excitation.fmin_hz));
   if (s.calibration != Calibration::none && s.model != Model::fe)
     reject("calibration", "applies to model fe only");
-  if (s.calibration != Calibration::none && s.seat_contact != SeatContact::rigid)
-    reject("calibration", fmt::format("'{}' sets the seat contact itself: leave seat_contact at rigid",
+  // A body fitted on the tissue seat may sit on the cushion (the same body on foam): the spine accepts it.
+  if (s.calibration != Calibration::none && s.seat_contact == SeatContact::tissue)
+    reject("calibration", fmt::format("'{}' sets the seat contact itself: leave seat_contact at rigid (or "
+                                      "cushion: the same body on foam)",
                                       name(s.calibration)));
+  check_seat(s);
   // The FE-only options of a lumped model would be ignored: only their defaults are accepted.
   if (s.model != Model::fe) {
     if (s.mesh != JobSpec{}.mesh)
@@ -161,18 +200,22 @@ std::string markdown_table() {
     std::string limits;
     if constexpr (Field<T>::numeric)
       limits = (row.zero_unset ? "0 or " : "") + limits_text(row);
+    else if constexpr (Field<T>::optional_number)
+      limits = "unset or " + limits_text(row);
     else if constexpr (Choice<T>)
       limits = name_list<T>();
     else
       limits = row.choices.empty() ? optimizer::valid_algorithm_names() : std::string(row.choices);
+    std::string default_text = text_of(row.of(defaults));
+    if constexpr (Field<T>::optional_number)
+      if (!row.of(defaults)) default_text = "unset: " + std::string(row.unset);
     std::string options;
     for (const char c : row.flags) options += c == ',' ? std::string(", ") : std::string(1, c);
     for (const auto& p : kPairOptions)
       if (p.first == row.key || p.second == row.key)
         options += (options.empty() ? "" : ", ") + std::string(p.flag) + " " + std::string(p.value_names);
     t += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", row.key, row.unit.empty() ? "-" : row.unit,
-                     text_of(row.of(defaults)), limits,
-                     row.json.empty() ? "-" : "`" + json_path(row.json) + "`",
+                     default_text, limits, row.json.empty() ? "-" : "`" + json_path(row.json) + "`",
                      options.empty() ? "-" : options, row.reason);
   });
   return t;

@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
   cli.add_option("--file", file, "request as JSON (the `seatpan optimize` job format); flags override it");
   // The job's options, from the schema's rows: the same flags, help and defaults as `seatpan optimize`.
   const app::JobOptions job_options(cli, spec,
-                                    {app::Group::model, app::Group::range, app::Group::weights,
-                                     app::Group::excitation, app::Group::search});
+                                    {app::Group::model, app::Group::seat, app::Group::range,
+                                     app::Group::weights, app::Group::excitation, app::Group::search});
   cli.add_option("--timeout", timeout_s, "seconds to wait for the result")->check(dds::kPositiveSeconds);
   cli.add_option("--match-timeout", match_timeout_s,
                  "seconds to find a service before giving up with exit code 8 (unless --wait)")

@@ -39,6 +39,15 @@ E choice(std::string_view key, const std::string& v, std::optional<E> empty_is =
   reject(key, fmt::format("'{}' is not one of {}", v, app::name_list<E>()));
 }
 
+// An optional number from the wire: a has_ flag and the value. A value without its flag would be ignored:
+// refused. An older client sends neither (both 0).
+std::optional<double> optional_number(bool has, double v, std::string_view key) {
+  if (has) return v;
+  if (v != 0.0)
+    reject(key, fmt::format("{} is given without has_{} (set the flag, or send 0 for unset)", v, key));
+  return std::nullopt;
+}
+
 // A count from the wire (unsigned long) into the job's int: larger than any limit is refused here, the
 // limits themselves are app::validate's.
 int count(std::uint32_t v, std::string_view key) {
@@ -93,6 +102,13 @@ app::JobSpec spec_from_request(const seatpan_DesignRequest& r, const RequestPoli
   s.algorithm = text(r.algorithm, "algorithm");
   s.xtol_deg = r.xtol_deg;
   s.maxeval = count(r.maxeval, "maxeval");
+  s.back_angle_deg = optional_number(r.has_back_angle_deg, r.back_angle_deg, "back_angle_deg");
+  s.lumbar_support_mm = r.lumbar_support_mm;
+  s.cushion_stiffness_n_per_mm3 = optional_number(
+      r.has_cushion_stiffness_n_per_mm3, r.cushion_stiffness_n_per_mm3, "cushion_stiffness_n_per_mm3");
+  s.cushion_damping_n_s_per_mm3 = optional_number(
+      r.has_cushion_damping_n_s_per_mm3, r.cushion_damping_n_s_per_mm3, "cushion_damping_n_s_per_mm3");
+  s.spine_share = optional_number(r.has_spine_share, r.spine_share, "spine_share");
   try {
     app::validate(s);
   } catch (const std::invalid_argument& e) {
@@ -128,9 +144,36 @@ void fill_request(seatpan_DesignRequest& out, const app::JobSpec& s, std::string
   out.xtol_deg = s.xtol_deg;
   if (s.maxeval < 0) reject("maxeval", "must not be negative");
   out.maxeval = static_cast<std::uint32_t>(s.maxeval);
+  out.has_back_angle_deg = s.back_angle_deg.has_value();
+  out.back_angle_deg = s.back_angle_deg.value_or(0.0);
+  out.lumbar_support_mm = s.lumbar_support_mm;
+  out.has_cushion_stiffness_n_per_mm3 = s.cushion_stiffness_n_per_mm3.has_value();
+  out.cushion_stiffness_n_per_mm3 = s.cushion_stiffness_n_per_mm3.value_or(0.0);
+  out.has_cushion_damping_n_s_per_mm3 = s.cushion_damping_n_s_per_mm3.has_value();
+  out.cushion_damping_n_s_per_mm3 = s.cushion_damping_n_s_per_mm3.value_or(0.0);
+  out.has_spine_share = s.spine_share.has_value();
+  out.spine_share = s.spine_share.value_or(0.0);
   // The IDL has no disc field yet: refuse rather than silently answer for the lumbar discs.
   if (s.disc != "lumbar") reject("disc", "the DDS request carries only the default 'lumbar' so far");
 }
+
+namespace {
+
+// ";back_angle_deg=0x1.4p+4" for each seat field that is set (a lumped model refuses them all).
+std::string seat_key(const app::JobSpec& s) {
+  std::string key;
+  const auto add = [&](std::string_view name, std::optional<double> v) {
+    if (v) key += fmt::format(";{}={:a}", name, *v);
+  };
+  add("back_angle_deg", s.back_angle_deg);
+  add("lumbar_support_mm", s.lumbar_support_mm != 0.0 ? std::optional(s.lumbar_support_mm) : std::nullopt);
+  add("cushion_stiffness_n_per_mm3", s.cushion_stiffness_n_per_mm3);
+  add("cushion_damping_n_s_per_mm3", s.cushion_damping_n_s_per_mm3);
+  add("spine_share", s.spine_share);
+  return key;
+}
+
+}  // namespace
 
 std::string content_key(const app::JobSpec& s) {
   // %a prints doubles exactly, so two keys are equal only for bit-identical inputs and one revision of
@@ -149,6 +192,8 @@ std::string content_key(const app::JobSpec& s) {
          (fe && s.calibration != app::Calibration::none
               ? ";calibration=" + std::string(app::name(s.calibration))
               : "") +
+         // The seat, each only when set (a request without it keeps the key it had before the fields).
+         seat_key(s) +
          // Answers stored by an older revision of the numbers are not reused (app::kResultsRevision).
          fmt::format(";r{}", app::kResultsRevision);
 }

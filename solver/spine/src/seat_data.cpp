@@ -40,15 +40,16 @@ struct Reader {
     if (!(x < 1.0)) fail(path + key, fmt::format("must be < 1, got {}", x));
     return x;
   }
-  // A value and its stated range "<key>_range": [lo, hi]; the value must lie inside.
-  double ranged(const json& j, const std::string& key, const std::string& path) const {
+  // A value and its stated range "<key>_range": [lo, hi] (into `range`); the value must lie inside.
+  double ranged(const json& j, const std::string& key, const std::string& path, double (&range)[2]) const {
     const double v = positive(j, key, path);
     const json& r = at(j, key + "_range", path);
     if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
       fail(path + key + "_range", "must be [lo, hi]");
-    if (!(v >= r[0].get<double>() && v <= r[1].get<double>()))
-      fail(path + key,
-           fmt::format("= {} lies outside its range [{}, {}]", v, r[0].get<double>(), r[1].get<double>()));
+    range[0] = r[0].get<double>();
+    range[1] = r[1].get<double>();
+    if (!(v >= range[0] && v <= range[1]))
+      fail(path + key, fmt::format("= {} lies outside its range [{}, {}]", v, range[0], range[1]));
     return v;
   }
 };
@@ -68,8 +69,10 @@ SeatData parse(const json& j, const std::string& file) {
   d.thigh.hip_couple_arm_mm = r.positive(t, "hip_couple_arm_mm", "thigh.");
 
   const json& c = r.at(j, "cushion", "");
-  d.cushion.area_stiffness_n_per_mm3 = r.ranged(c, "area_stiffness_n_per_mm3", "cushion.");
-  d.cushion.area_damping_n_s_per_mm3 = r.ranged(c, "area_damping_n_s_per_mm3", "cushion.");
+  d.cushion.area_stiffness_n_per_mm3 =
+      r.ranged(c, "area_stiffness_n_per_mm3", "cushion.", d.cushion.area_stiffness_range_n_per_mm3);
+  d.cushion.area_damping_n_s_per_mm3 =
+      r.ranged(c, "area_damping_n_s_per_mm3", "cushion.", d.cushion.area_damping_range_n_s_per_mm3);
   d.cushion.shear_to_normal = r.positive(c, "shear_to_normal", "cushion.");
   d.cushion.ischial_area_mm2 = r.positive(c, "ischial_area_mm2", "cushion.");
   d.cushion.thigh_area_mm2 = r.positive(c, "thigh_area_mm2", "cushion.");

@@ -15,7 +15,7 @@ namespace seatpan::app {
 enum class Model { fe, lumped7, kim4 };
 enum class Mesh { coarse, standard, fine };  // standard is called "default" by every interface
 enum class Occupant { f05, m50, m95 };
-enum class SeatContact { rigid, tissue };
+enum class SeatContact { rigid, tissue, cushion };
 enum class Calibration { none, seated };
 
 // The names of an enumeration's values, in the order of its enumerators.
@@ -35,7 +35,7 @@ struct Names<Occupant> {
 };
 template <>
 struct Names<SeatContact> {
-  static constexpr std::array<std::string_view, 2> values{"rigid", "tissue"};
+  static constexpr std::array<std::string_view, 3> values{"rigid", "tissue", "cushion"};
 };
 template <>
 struct Names<Calibration> {

@@ -36,8 +36,15 @@ struct JobSpec {
   double stature_m = 0.0;
   SeatContact seat_contact = SeatContact::rigid;  // fe only (docs/model.md, Seat contact)
   // fe only (docs/model.md, Calibrations). A calibration sets the seat contact itself, so seated needs
-  // seat_contact = rigid (its default).
+  // seat_contact = rigid (its default), or cushion (the body fitted on the tissue seat, on foam).
   Calibration calibration = Calibration::none;
+  // The seat (fe only; docs/model.md, Seat). Unset optionals: no backrest, the foam of seat.json, the
+  // spine share of posture.json.
+  std::optional<double> back_angle_deg;               // backrest angle from vertical
+  double lumbar_support_mm = 0.0;                     // > 0 needs a backrest
+  std::optional<double> cushion_stiffness_n_per_mm3;  // seat_contact cushion only
+  std::optional<double> cushion_damping_n_s_per_mm3;  // seat_contact cushion only
+  std::optional<double> spine_share;  // of a change of the trunk-thigh angle; set: the seat model's posture
   double angle_deg = 0.0;  // the one angle of modes, stht, pressure and export (not part of a search)
   double angle_min_deg = 0.0, angle_max_deg = 40.0;
   double weight_stht = 1.0, weight_pressure = 1.0;
@@ -106,10 +113,10 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress = {},
 // A grid of angles over the spec's range (angle_min_deg, angle_min_deg + step_deg, ..., angle_max_deg) with
 // the spec's weights: `seatpan sweep`, the report's angle study and the optimiser's reference.
 struct SweepResult {
-  std::vector<Evaluation> rows;  // grid order; NaN = not modelled (a lumped model's disc pressure)
-  std::size_t best = 0;          // the optimum by the plateau rule (the lowest angle of a flat J)
+  std::vector<Evaluation> rows;         // grid order; NaN = not modelled (a lumped model's disc pressure)
+  std::size_t best = 0;                 // the optimum by the plateau rule (the lowest angle of a flat J)
   std::vector<FlatBandDeg> flat_bands;  // 0.5 % then 2 %, edges known to one grid step
-  std::vector<std::string> warnings;  // e.g. a term dropped because the model lacks its metric
+  std::vector<std::string> warnings;    // e.g. a term dropped because the model lacks its metric
   int evaluation_count = 0;
   double elapsed_s = 0.0;
 };

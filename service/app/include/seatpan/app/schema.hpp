@@ -9,6 +9,7 @@
 // the model or the search, and - for the service - one member appended to the IDL and one line each way
 // in request_spec.cpp.
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -26,9 +27,23 @@ enum class Group {
   weights,     // the objective's weights
   excitation,  // the vertical sine: amplitude, band, points
   search,      // algorithm, tolerance, budget
+  seat,        // the backrest, the lumbar support, the cushion's foam, the posture's spine share
 };
 
 enum class Lower { closed, open };  // open: the minimum itself is refused (a value must exceed it)
+
+// A field of type std::optional<double> may be left unset (its row's `unset` says what that means); set,
+// it has a number's limits.
+template <class T>
+struct Unset {
+  using type = T;
+  static constexpr bool optional = false;
+};
+template <class U>
+struct Unset<std::optional<U>> {
+  using type = U;
+  static constexpr bool optional = true;
+};
 
 template <class T>
 struct Field {
@@ -37,9 +52,11 @@ struct Field {
   std::string_view flags{};  // CLI11 names ("--body-mass,--mass"); "" = set through a pair option only
   Group group{};
   std::string_view unit{};  // "" = dimensionless
-  T min{}, max{};           // numbers: the limits, inclusive (min excluded when lower is open); else unused
+  // numbers (set optionals too): the limits, inclusive (min excluded when lower is open); else unused
+  typename Unset<T>::type min{}, max{};
   Lower lower = Lower::closed;
-  bool zero_unset = false;  // 0 means "not given" (then the limits do not apply)
+  bool zero_unset = false;   // 0 means "not given" (then the limits do not apply)
+  std::string_view unset{};  // optionals: what leaving it unset means ("no backrest")
   std::string_view help{};
   std::string_view reason{};   // why these limits (or these choices)
   std::string_view choices{};  // text fields: the accepted values, for the docs ("" = the algorithm names)
@@ -47,6 +64,7 @@ struct Field {
 
   const T& of(const JobSpec& s) const { return at(const_cast<JobSpec&>(s)); }
   static constexpr bool numeric = std::is_arithmetic_v<T>;
+  static constexpr bool optional_number = Unset<T>::optional;
 };
 
 // A body too heavy for its stature buckles the gravity-prestressed FE spine ("prestress unstable"): the
@@ -108,18 +126,86 @@ inline const auto kFields = std::tuple{
                        .flags = "--seat-contact",
                        .group = Group::model,
                        .help = "rigid (sacrum on the seat, the paper's) | tissue (pelvis on buttock tissue "
-                               "springs); model fe",
-                       .reason = "the two seat contacts of docs/model.md; fe only",
+                               "springs) | cushion (pelvis and thighs on seat foam); model fe",
+                       .reason = "the seat contacts of docs/model.md; fe only",
                        .at = [](JobSpec& s) -> SeatContact& { return s.seat_contact; }},
     Field<Calibration>{.key = "calibration",
                        .json = "/calibration",
                        .flags = "--calibration",
                        .group = Group::model,
                        .help = "none | seated (the body fitted to the seated STHT resonance and the in-vivo "
-                               "trunk stiffness; model fe, seat contact rigid)",
+                               "trunk stiffness; model fe, seat contact rigid or cushion)",
                        .reason = "the calibrations of solver/spine/data/calibrations.json; fe only, and "
-                                 "seated sets the seat contact itself (leave seat_contact rigid)",
+                                 "seated sets the seat contact itself (leave seat_contact rigid, or cushion: "
+                                 "the same body on foam)",
                        .at = [](JobSpec& s) -> Calibration& { return s.calibration; }},
+    // The seat (Group::seat; docs/model.md, Seat). The limits are the data files' (solver/spine/data
+    // seat.json and posture.json; the test JobSchema.SeatLimitsAreTheDataFiles holds them to it).
+    Field<std::optional<double>>{
+        .key = "back_angle_deg",
+        .json = "/seat/back_angle_deg",
+        .flags = "--back-angle",
+        .group = Group::seat,
+        .unit = "deg",
+        .min = 20.0,
+        .max = 60.0,
+        .unset = "no backrest",
+        .help = "backrest angle from vertical, degrees (none: no backrest; model fe)",
+        .reason = "the recline studies the posture relations are fitted to (posture.json "
+                  "backrest.back_angle_range_deg, Grebonval 21-60, Reed 2019 23-53, Nam 2018 23-33 deg; "
+                  "seat.json max_back_angle_deg 60); fe only",
+        .at = [](JobSpec& s) -> std::optional<double>& { return s.back_angle_deg; }},
+    Field<double>{.key = "lumbar_support_mm",
+                  .json = "/seat/lumbar_support_mm",
+                  .flags = "--lumbar-support",
+                  .group = Group::seat,
+                  .unit = "mm",
+                  .min = 0.0,
+                  .max = 40.0,
+                  .help = "prominence of the backrest's lumbar support, mm (needs --back-angle; model fe)",
+                  .reason = "De Carvalho & Callaghan 2012 studied 0 / 2 / 4 cm (seat.json "
+                            "max_lumbar_support_mm, posture.json lumbar_support.range_mm); part of a "
+                            "backrest; fe only",
+                  .at = [](JobSpec& s) -> double& { return s.lumbar_support_mm; }},
+    Field<std::optional<double>>{
+        .key = "cushion_stiffness_n_per_mm3",
+        .json = "/seat/cushion_stiffness_n_per_mm3",
+        .flags = "--cushion-stiffness,--cushion-k",
+        .group = Group::seat,
+        .unit = "N/mm^3",
+        .min = 1.5e-4,
+        .max = 1.2e-3,
+        .unset = "seat.json's 4e-4",
+        .help = "the cushion foam's area stiffness, N/mm^3 (none: seat.json's; seat contact cushion)",
+        .reason = "the range seat.json states for flexible PU seat foam (cushion.area_stiffness_n_per_mm3_"
+                  "range: E/h with E about 20-60 kPa over 60-100 mm; U); seat_contact cushion only",
+        .at = [](JobSpec& s) -> std::optional<double>& { return s.cushion_stiffness_n_per_mm3; }},
+    Field<std::optional<double>>{
+        .key = "cushion_damping_n_s_per_mm3",
+        .json = "/seat/cushion_damping_n_s_per_mm3",
+        .flags = "--cushion-damping,--cushion-c",
+        .group = Group::seat,
+        .unit = "N s/mm^3",
+        .min = 1.0e-6,
+        .max = 1.2e-5,
+        .unset = "seat.json's 4e-6",
+        .help = "the cushion foam's area damping, N s/mm^3 (none: seat.json's; seat contact cushion)",
+        .reason = "the range seat.json states for the foam (cushion.area_damping_n_s_per_mm3_range: a "
+                  "loss factor about 0.1-0.4 near 4 Hz; U); seat_contact cushion only",
+        .at = [](JobSpec& s) -> std::optional<double>& { return s.cushion_damping_n_s_per_mm3; }},
+    Field<std::optional<double>>{
+        .key = "spine_share",
+        .json = "/seat/spine_share",
+        .flags = "--spine-share",
+        .group = Group::seat,
+        .min = 0.0,
+        .max = 1.0 / 3.0,
+        .unset = "posture.json's 1/3",
+        .help = "the spine's share of a change of the trunk-thigh angle (none: posture.json's 1/3, "
+                "Bendix 1983; model fe)",
+        .reason = "posture.json spine_share.range: Hamaoui 2015 found the hips alone (0), Bendix & "
+                  "Biering-Sorensen 1983 1/3; set, the seat model poses the occupant; fe only",
+        .at = [](JobSpec& s) -> std::optional<double>& { return s.spine_share; }},
     Field<double>{.key = "angle_deg",
                   .json = "",
                   .flags = "--angle",

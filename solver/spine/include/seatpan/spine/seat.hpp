@@ -24,8 +24,11 @@ struct ThighData {
 };
 
 struct CushionData {
-  double area_stiffness_n_per_mm3 = 0.0;    // foam stiffness per contact area (N/mm per mm^2)
-  double area_damping_n_s_per_mm3 = 0.0;    // foam damping per contact area (N s/mm per mm^2)
+  double area_stiffness_n_per_mm3 = 0.0;  // foam stiffness per contact area (N/mm per mm^2)
+  double area_damping_n_s_per_mm3 = 0.0;  // foam damping per contact area (N s/mm per mm^2)
+  // The ranges the data states for seat foam (the job schema's limits for the two)
+  double area_stiffness_range_n_per_mm3[2] = {0.0, 0.0};
+  double area_damping_range_n_s_per_mm3[2] = {0.0, 0.0};
   double shear_to_normal = 0.0;             // tangential / normal stiffness of the foam
   double ischial_area_mm2 = 0.0;            // foam area under the ischial tuberosities (both), reference size
   double thigh_area_mm2 = 0.0;              // foam area under both thighs, reference size
