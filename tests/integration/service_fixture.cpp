@@ -144,6 +144,16 @@ Command ServiceTest::request(const std::vector<std::string>& args, int timeout_s
   return collect(fds[0], pid);
 }
 
+Command ServiceTest::run(const std::vector<std::string>& argv, int timeout_s) {
+  std::vector<std::string> bounded = {"/usr/bin/timeout", "-s", "KILL", std::to_string(timeout_s)};
+  bounded.insert(bounded.end(), argv.begin(), argv.end());
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t pid = spawn(bounded, fds[1], dir_ / "requests.err");
+  close(fds[1]);
+  return collect(fds[0], pid);
+}
+
 Command ServiceTest::request_on_terminal(const std::vector<std::string>& args, int timeout_s) {
   const auto argv = request_argv(args, timeout_s);
   int master = -1;

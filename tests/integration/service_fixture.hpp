@@ -32,6 +32,8 @@ class ServiceTest : public ::testing::Test {
   int wait_service(std::chrono::seconds limit);  // exit code, or -signal; fails the test on timeout
   // Runs seatpan-request with --domain and `args`; bounded by `timeout` (killed beyond).
   Command request(const std::vector<std::string>& args, int timeout_s = 60);
+  // Runs another program (`argv`, bounded by `timeout` like request()): its stdout and exit code.
+  Command run(const std::vector<std::string>& argv, int timeout_s = 60);
   // Same, but with stdout and stderr on a pseudo-terminal (what a person at a shell sees, both interleaved).
   Command request_on_terminal(const std::vector<std::string>& args, int timeout_s = 60);
   // Lines of the service log containing all of `needles`.
