@@ -112,5 +112,14 @@ check_error "mesh of a lumped model" 2 "'mesh'" "$seatpan" stht --model lumped7 
 check_error "csv and json" 2 "csv" "$seatpan" stht --model kim4 --csv --json
 check_error "unknown algorithm name" 2 "algorithm" "$seatpan" optimize --model lumped7 --algorithm GN_CRS2_LM --json
 
+# The seat's options (docs/cli.md): they reach the model, and what the seat cannot take is refused.
+check_json "export with a backrest" '.description | test("cushion") and test("backrest at 30.0 deg") and test("lumbar support 20 mm")' \
+  "$seatpan" export --format vtu --out "$tmp/seat.vtu" --seat-contact cushion --back-angle 30 --lumbar-support 20 --json
+check_error "back angle beyond the data" 2 "'back_angle_deg'" "$seatpan" modes --back-angle 75 --json
+check_error "back angle not a number" 2 "'back_angle_deg'" "$seatpan" modes --back-angle steep --json
+check_error "lumbar support without a backrest" 2 "needs a backrest" "$seatpan" modes --lumbar-support 20 --json
+check_error "cushion foam without the cushion" 2 "'cushion_stiffness_n_per_mm3'" "$seatpan" modes --cushion-k 5e-4 --json
+check_error "seat of a lumped model" 2 "'spine_share'" "$seatpan" stht --model kim4 --spine-share 0.2 --json
+
 echo "$pass passed, $fail failed"
 [[ $fail == 0 ]]
