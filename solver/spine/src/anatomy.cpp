@@ -4,11 +4,11 @@
 #include <array>
 #include <tuple>
 #include "data_files.hpp"
+#include "json_reader.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -18,28 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Reader {
-  std::string file;
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error(file + ": field '" + field + "' " + what);
-  }
-  const json& at(const json& j, const std::string& key, const std::string& path) const {
-    if (!j.is_object() || !j.contains(key)) fail(path + key, "is missing");
-    return j.at(key);
-  }
-  double number(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_number()) fail(path + key, "is not a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path + key, "is not finite");
-    return x;
-  }
-  double positive(const json& j, const std::string& key, const std::string& path) const {
-    const double x = number(j, key, path);
-    if (x <= 0.0) fail(path + key, "must be > 0, got " + std::to_string(x));
-    return x;
-  }
+// anatomy.json's own pieces on the shared reader.
+struct Reader : detail::JsonReader {
   // Three positive numbers of one sub-object, e.g. an inertia {Ixx, Iyy, Izz} or a slab's extents.
   std::array<double, 3> positive3(const json& j, const std::string& key, const std::string& path,
                                   const std::array<const char*, 3>& names) const {
@@ -47,23 +27,6 @@ struct Reader {
     std::array<double, 3> v{};
     for (std::size_t i = 0; i < 3; ++i) v[i] = positive(o, names[i], path + key + ".");
     return v;
-  }
-  double non_negative(const json& j, const std::string& key, const std::string& path) const {
-    const double x = number(j, key, path);
-    if (x < 0.0) fail(path + key, "must be >= 0, got " + std::to_string(x));
-    return x;
-  }
-  int integer(const json& j, const std::string& key, const std::string& path, int min) const {
-    const json& v = at(j, key, path);
-    if (!v.is_number_integer()) fail(path + key, "is not an integer");
-    const int x = v.get<int>();
-    if (x < min) fail(path + key, "must be >= " + std::to_string(min));
-    return x;
-  }
-  std::string text(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_string()) fail(path + key, "is not a string");
-    return v.get<std::string>();
   }
   IsotropicData isotropic(const json& j, const std::string& name, bool membrane) const {
     const std::string p = "materials." + name + ".";
@@ -113,15 +76,8 @@ LumpedMass AnatomyData::lumped_mass(const std::string& bone) const {
 }
 
 AnatomyData load_anatomy(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("anatomy: cannot open '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error("anatomy: '" + path + "' is not valid JSON: " + e.what());
-  }
-  const Reader r{path};
+  const json j = detail::read_json(path, "anatomy");
+  const Reader r{{path}};
   AnatomyData d;
 
   const json& ref = r.at(j, "reference", "");

@@ -38,21 +38,23 @@ std::string data_file(const std::string& name) {
   return path.string();
 }
 
+nlohmann::json read_json(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(what + ": cannot open '" + path + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(what + ": '" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
 const nlohmann::json& data_json(const std::string& name) {
   static std::mutex mutex;
   // Node-based: a returned reference stays valid as other files are added.
   static std::map<std::string, std::unique_ptr<const nlohmann::json>> parsed;
   const std::lock_guard lock(mutex);
   if (const auto it = parsed.find(name); it != parsed.end()) return *it->second;
-  const std::string path = data_file(name);
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("spine data: cannot open " + path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("spine data: " + path + " is not valid JSON: " + e.what());
-  }
+  nlohmann::json j = read_json(data_file(name), "spine data");
   return *parsed.emplace(name, std::make_unique<const nlohmann::json>(std::move(j))).first->second;
 }
 

@@ -4,13 +4,15 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+
+#include "data_files.hpp"
+#include "json_reader.hpp"
 
 namespace seatpan::spine {
 namespace {
@@ -94,29 +96,8 @@ void require_within(const std::string& input, double value, double lo, double hi
         input, value, lo, hi, unit, data));
 }
 
-// posture.json reading: every failure names the file and the field.
-struct RelationsReader {
-  std::string file;
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error(file + ": field '" + field + "' " + what);
-  }
-  const nlohmann::json& at(const nlohmann::json& j, const std::string& key, const std::string& path) const {
-    if (!j.is_object() || !j.contains(key)) fail(path + key, "is missing");
-    return j.at(key);
-  }
-  double number(const nlohmann::json& j, const std::string& key, const std::string& path) const {
-    const nlohmann::json& v = at(j, key, path);
-    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(path + key, "is not a finite number");
-    return v.get<double>();
-  }
-  std::pair<double, double> range(const nlohmann::json& j, const std::string& key,
-                                  const std::string& path) const {
-    const nlohmann::json& v = at(j, key, path);
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
-        !(v[0].get<double>() < v[1].get<double>()))
-      fail(path + key, "must be [low, high] with low < high");
-    return {v[0].get<double>(), v[1].get<double>()};
-  }
+// posture.json reading (every failure names the file and the field): its points on the shared reader.
+struct RelationsReader : detail::JsonReader {
   // Points {x_key, lordosis_deg, [sem_deg], use: fit|holdout}: at least two to fit, exactly one hold-out.
   std::vector<PosturePoint> points(const nlohmann::json& j, const std::string& x_key,
                                    const std::string& path) const {
@@ -127,7 +108,7 @@ struct RelationsReader {
       pt.x = number(q, x_key, path + "points.");
       pt.y = number(q, "lordosis_deg", path + "points.");
       pt.sem = q.contains("sem_deg") ? number(q, "sem_deg", path + "points.") : 0.0;
-      const std::string use = at(q, "use", path + "points.").get<std::string>();
+      const std::string use = text(q, "use", path + "points.");
       if (use != "fit" && use != "holdout") fail(path + "points.use", "must be 'fit' or 'holdout'");
       pt.holdout = use == "holdout";
       (pt.holdout ? holdouts : fits) += 1;
@@ -148,15 +129,8 @@ Posture seated_posture(const AnatomyData& data, double pan_angle_deg) {
 }
 
 PostureRelations load_posture_relations(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open posture relations " + path);
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  const RelationsReader r{path};
+  const nlohmann::json j = detail::read_json(path, "posture relations");
+  const RelationsReader r{{path}};
   PostureRelations rel;
   const nlohmann::json& sh = r.at(j, "spine_share", "");
   rel.spine_share_default = r.number(sh, "default", "spine_share.");

@@ -1,14 +1,12 @@
 // seat.json: the seat's own parameters (docs/model.md, Seat), parsed and checked once per process.
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cmath>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <tuple>
 
 #include "data_files.hpp"
+#include "json_reader.hpp"
 #include "seatpan/spine/seat.hpp"
 
 namespace seatpan::spine {
@@ -16,46 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Reader {
-  std::string file;
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error(fmt::format("{}: field '{}' {}", file, field, what));
-  }
-  const json& at(const json& j, const std::string& key, const std::string& path) const {
-    if (!j.is_object() || !j.contains(key)) fail(path + key, "is missing");
-    return j.at(key);
-  }
-  double number(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(path + key, "is not a finite number");
-    return v.get<double>();
-  }
-  double positive(const json& j, const std::string& key, const std::string& path) const {
-    const double x = number(j, key, path);
-    if (!(x > 0.0)) fail(path + key, fmt::format("must be > 0, got {}", x));
-    return x;
-  }
-  double fraction(const json& j, const std::string& key, const std::string& path) const {
-    const double x = positive(j, key, path);
-    if (!(x < 1.0)) fail(path + key, fmt::format("must be < 1, got {}", x));
-    return x;
-  }
-  // A value and its stated range "<key>_range": [lo, hi] (into `range`); the value must lie inside.
-  double ranged(const json& j, const std::string& key, const std::string& path, double (&range)[2]) const {
-    const double v = positive(j, key, path);
-    const json& r = at(j, key + "_range", path);
-    if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
-      fail(path + key + "_range", "must be [lo, hi]");
-    range[0] = r[0].get<double>();
-    range[1] = r[1].get<double>();
-    if (!(v >= range[0] && v <= range[1]))
-      fail(path + key, fmt::format("= {} lies outside its range [{}, {}]", v, range[0], range[1]));
-    return v;
-  }
-};
-
 SeatData parse(const json& j, const std::string& file) {
-  const Reader r{file};
+  const detail::JsonReader r{file};
   SeatData d;
   const json& t = r.at(j, "thigh", "");
   d.thigh.mass_fraction = r.fraction(t, "mass_fraction", "thigh.");
@@ -69,10 +29,13 @@ SeatData parse(const json& j, const std::string& file) {
   d.thigh.hip_couple_arm_mm = r.positive(t, "hip_couple_arm_mm", "thigh.");
 
   const json& c = r.at(j, "cushion", "");
-  d.cushion.area_stiffness_n_per_mm3 =
-      r.ranged(c, "area_stiffness_n_per_mm3", "cushion.", d.cushion.area_stiffness_range_n_per_mm3);
-  d.cushion.area_damping_n_s_per_mm3 =
-      r.ranged(c, "area_damping_n_s_per_mm3", "cushion.", d.cushion.area_damping_range_n_s_per_mm3);
+  // Each with the range the file states for seat foam (the job schema's limits for the two).
+  d.cushion.area_stiffness_n_per_mm3 = r.positive(c, "area_stiffness_n_per_mm3", "cushion.");
+  std::tie(d.cushion.area_stiffness_range_n_per_mm3[0], d.cushion.area_stiffness_range_n_per_mm3[1]) =
+      r.stated_range(c, "area_stiffness_n_per_mm3", "cushion.", d.cushion.area_stiffness_n_per_mm3);
+  d.cushion.area_damping_n_s_per_mm3 = r.positive(c, "area_damping_n_s_per_mm3", "cushion.");
+  std::tie(d.cushion.area_damping_range_n_s_per_mm3[0], d.cushion.area_damping_range_n_s_per_mm3[1]) =
+      r.stated_range(c, "area_damping_n_s_per_mm3", "cushion.", d.cushion.area_damping_n_s_per_mm3);
   d.cushion.shear_to_normal = r.positive(c, "shear_to_normal", "cushion.");
   d.cushion.ischial_area_mm2 = r.positive(c, "ischial_area_mm2", "cushion.");
   d.cushion.thigh_area_mm2 = r.positive(c, "thigh_area_mm2", "cushion.");
@@ -112,17 +75,7 @@ SeatData parse(const json& j, const std::string& file) {
 
 }  // namespace
 
-SeatData load_seat_data(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("seat: cannot open '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error("seat: '" + path + "' is not valid JSON: " + e.what());
-  }
-  return parse(j, path);
-}
+SeatData load_seat_data(const std::string& path) { return parse(detail::read_json(path, "seat"), path); }
 
 const SeatData& default_seat_data() {
   static std::once_flag once;
