@@ -6,8 +6,8 @@
 // (dds/request_spec.cpp) copies the wire members named by the rows' keys and adds only the wire checks.
 //
 // Adding a request field: one row here, the member in JobSpec (its default is the table's), its use in
-// the model or the search, and - for the service - one member appended to the IDL and one line each way
-// in request_spec.cpp.
+// the model or the search, and - for the service - one member appended to the IDL, one line each way in
+// request_spec.cpp and its place in content_key (worked example: back_angle_deg, docs/job-schema.md).
 #include <array>
 #include <optional>
 #include <string>
