@@ -2,7 +2,9 @@
 <!-- Cyclone DDS 0.10 configuration for tests and local runs: loopback only, no multicast, no shared
      memory. Peers are found by unicast on the well-known ports of participant indexes 0..40 (hence
      ParticipantIndex auto: without it 0.10.2 picks random ports and unicast discovery never matches).
-     SEATPAN_DDS_TAG isolates concurrent runs on the same domain (peers with another tag are ignored). -->
+     The domain tag is opt-in: SEATPAN_DDS_TAG unset or empty announces none, so every DDSI peer on the
+     domain (Fast DDS, RTI, OpenDDS, which send no tag) is discovered. Set, it isolates concurrent runs on
+     one domain (a Cyclone peer with another tag, or with none, is ignored); the tests set it per run. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -14,7 +16,7 @@
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>40</MaxAutoParticipantIndex>
       <Peers><Peer Address="127.0.0.1"/></Peers>
-      <Tag>${SEATPAN_DDS_TAG:-seatpan}</Tag>
+      <Tag>${SEATPAN_DDS_TAG:-}</Tag>
     </Discovery>
     <Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>
   </Domain>

@@ -118,6 +118,11 @@ Client::Client(dds_domainid_t domain, std::string client_id)
     request_writer_ = Entity(dds_create_writer(pp, domain_.request_topic.get(), q.get(), nullptr),
                              "dds_create_writer(DesignRequest)");
   }
+  peers_.emplace(pp, "client", false);
+  peers_->watch_writer(request_writer_.get(), kRequestTopic);
+  peers_->watch_reader(result_reader_.get(), kResultTopic);
+  peers_->watch_reader(progress_reader_.get(), kProgressTopic);
+  peers_->watch_reader(status_reader_.get(), kStatusTopic);
   waitset_ = Entity(dds_create_waitset(pp), "dds_create_waitset");
   result_condition_ =
       Entity(dds_create_readcondition(result_reader_.get(), DDS_ANY_STATE), "dds_create_readcondition");
@@ -206,6 +211,7 @@ void Client::accept(Received r) {
 }
 
 void Client::take_results() {
+  peers_->poll();
   take_statuses();
   for (auto it = held_.begin(); it != held_.end();) {
     if (answers_for(it->participant, it->result.service_id)) {
@@ -320,6 +326,7 @@ bool Client::service_matched() const {
 bool Client::wait_for_service(std::chrono::duration<double> timeout) {
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout);
   for (;;) {
+    peers_->poll();
     if (service_matched()) {
       // The match is seen here first; the service's side may still be setting it up. Under CPU load the
       // first request of a burst written right after the match was lost (3 of 8 runs of

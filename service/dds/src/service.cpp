@@ -100,6 +100,11 @@ Service::Service(ServiceConfig config, JobRunner runner)
     status_writer_ = make_endpoint(dds_create_writer(pp, domain_.status_topic.get(), q.get(), nullptr),
                                    "dds_create_writer(ServiceStatus)");
   }
+  peers_.emplace(pp, "service", true);
+  peers_->watch_reader(request_reader_.get(), kRequestTopic);
+  peers_->watch_writer(result_writer_.get(), kResultTopic);
+  peers_->watch_writer(progress_writer_.get(), kProgressTopic);
+  peers_->watch_writer(status_writer_.get(), kStatusTopic);
   waitset_ = Entity(dds_create_waitset(pp), "dds_create_waitset");
   read_condition_ =
       Entity(dds_create_readcondition(request_reader_.get(), DDS_ANY_STATE), "dds_create_readcondition");
@@ -180,6 +185,7 @@ void Service::run() {
     take_requests();
     answer_refused();
     check_deadlines();
+    peers_->poll();
     if (Clock::now() - last_status >= std::chrono::seconds(1)) {
       publish_status("running");
       reap_idle_clients();

@@ -20,6 +20,7 @@
 #include "seatpan/app/job.hpp"
 #include "seatpan/dds/answer.hpp"
 #include "seatpan/dds/domain.hpp"
+#include "seatpan/dds/peer_watch.hpp"
 
 namespace seatpan::dds {
 
@@ -122,6 +123,7 @@ class Client {
   Domain domain_;
   Entity request_writer_, result_reader_, progress_reader_, status_reader_;
   Entity waitset_, result_condition_, progress_condition_;
+  std::optional<PeerWatch> peers_;  // logs QoS conflicts and lost/rejected samples (JSON lines, stderr)
   std::map<std::string, Received> received_;        // own results not yet handed out
   std::map<std::string, std::size_t> seen_;         // how often a result arrived, by request id
   std::map<std::string, std::uint64_t> published_;  // seq of each request this Client published

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -19,6 +20,7 @@
 #include "seatpan/dds/answer.hpp"
 #include "seatpan/dds/bounded_queue.hpp"
 #include "seatpan/dds/domain.hpp"
+#include "seatpan/dds/peer_watch.hpp"
 #include "seatpan/dds/request_spec.hpp"
 #include "seatpan/dds/result_store.hpp"
 #include "seatpan/dds/writer_id_limit.hpp"
@@ -113,6 +115,7 @@ class Service {
   Domain domain_;
   Entity request_reader_, result_writer_, progress_writer_, status_writer_;
   Entity waitset_, read_condition_, stop_condition_;
+  std::optional<PeerWatch> peers_;  // logs QoS conflicts, lost/rejected samples and matches (I/O thread)
   BoundedQueue<JobPtr> queue_;
   std::vector<std::thread> workers_;
 
