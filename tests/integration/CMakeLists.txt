@@ -8,7 +8,7 @@ endif()
 add_executable(integration_tests service_fixture.cpp service_test.cpp lifecycle_test.cpp memory_test.cpp
                                  request_id_test.cpp forgery_test.cpp durability_test.cpp store_fault_test.cpp
                                  peer_limits_test.cpp agreement_test.cpp
-                                 no_service_test.cpp)
+                                 no_service_test.cpp replica_test.cpp)
 target_link_libraries(integration_tests PRIVATE seatpan_dds seatpan_app seatpan_test_main nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_tests PRIVATE
   SEATPAN_SERVICE_EXE="$<TARGET_FILE:seatpan-service>"

@@ -77,6 +77,12 @@ void ServiceTest::SetUp() {
 }
 
 void ServiceTest::TearDown() {
+  for (auto& r : replicas_)
+    if (r.pid > 0) {
+      kill(r.pid, SIGKILL);
+      waitpid(r.pid, nullptr, 0);
+      r.pid = -1;
+    }
   if (service_pid_ > 0) {
     kill(service_pid_, SIGKILL);
     waitpid(service_pid_, nullptr, 0);
@@ -153,9 +159,47 @@ Command ServiceTest::request_on_terminal(const std::vector<std::string>& args, i
   return collect(master, pid);
 }
 
+Replica& ServiceTest::start_replica(const std::string& id, const std::vector<std::string>& extra) {
+  Replica& r = replicas_.emplace_back();
+  r.service_id = id;
+  r.log = dir_ / (id + ".log");
+  r.store = dir_ / (id + ".sqlite");
+  std::vector<std::string> argv = {
+      SEATPAN_SERVICE_EXE, "--domain", std::to_string(domain_), "--store", r.store.string(),
+      "--service-id",      id};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  r.pid = spawn(argv, -1, r.log);
+  EXPECT_GT(r.pid, 0);
+  EXPECT_TRUE(wait_for_lines(r.log, {"\"event\":\"ready\""}, 1, std::chrono::seconds(10)))
+      << "replica " << id << " did not log 'ready' within 10 s; log " << r.log;
+  return r;
+}
+
+void ServiceTest::kill_replica(Replica& r, int signal) {
+  ASSERT_GT(r.pid, 0);
+  ASSERT_EQ(kill(r.pid, signal), 0);
+  waitpid(r.pid, nullptr, 0);
+  r.pid = -1;
+}
+
 std::vector<std::string> ServiceTest::log_lines(const std::vector<std::string>& needles) const {
+  return lines_of(log_, needles);
+}
+
+bool ServiceTest::wait_for_lines(const std::filesystem::path& log, const std::vector<std::string>& needles,
+                                 std::size_t count, std::chrono::seconds limit) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < end) {
+    if (lines_of(log, needles).size() >= count) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+std::vector<std::string> ServiceTest::lines_of(const std::filesystem::path& log,
+                                               const std::vector<std::string>& needles) {
   std::vector<std::string> out;
-  std::ifstream in(log_);
+  std::ifstream in(log);
   for (std::string line; std::getline(in, line);) {
     bool all = true;
     for (const auto& n : needles) all = all && line.find(n) != std::string::npos;

@@ -5,6 +5,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,12 +14,26 @@
 
 namespace seatpan::itest {
 
+// One more seatpan-service process (a replica of a pool), with its own store and log.
+struct Replica {
+  std::string service_id;
+  pid_t pid = -1;
+  std::filesystem::path log, store;
+};
+
 struct Command {
   int exit_code = -1;
   std::string out;  // stdout
 };
 
 class ServiceTest : public ::testing::Test {
+ public:
+  // Lines of the log file `log` containing all of `needles`; waiting for `count` of them.
+  static std::vector<std::string> lines_of(const std::filesystem::path& log,
+                                           const std::vector<std::string>& needles);
+  static bool wait_for_lines(const std::filesystem::path& log, const std::vector<std::string>& needles,
+                             std::size_t count, std::chrono::seconds limit);
+
  protected:
   void SetUp() override;
   void TearDown() override;
@@ -39,12 +54,17 @@ class ServiceTest : public ::testing::Test {
   bool wait_for_log(const std::vector<std::string>& needles, std::size_t count,
                     std::chrono::seconds limit) const;
   long service_rss_kib() const;
+  // Starts a seatpan-service with --service-id `id`, its own store and log, the test's domain and `extra`;
+  // waits for its "ready" line. Killed (SIGKILL) at the end of the test if still running.
+  Replica& start_replica(const std::string& id, const std::vector<std::string>& extra);
+  void kill_replica(Replica& r, int signal);  // sends `signal` and reaps it
 
   int domain() const { return domain_; }
   // timeout -s KILL <s> seatpan-request --domain <this test's> <args>
   std::vector<std::string> request_argv(const std::vector<std::string>& args, int timeout_s) const;
   std::filesystem::path dir_;  // scratch folder of this test
   pid_t service_pid_ = -1;
+  std::deque<Replica> replicas_;  // a deque: references stay valid as replicas are added
 
  private:
   void spawn_service(const std::vector<std::string>& extra);

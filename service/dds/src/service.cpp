@@ -37,6 +37,26 @@ std::string bounded(const char (&s)[N]) {
 
 Entity make_endpoint(dds_entity_t handle, const char* what) { return Entity(handle, what); }
 
+template <int N, typename F>
+void take_all(dds_entity_t reader, F&& on_sample) {
+  std::array<void*, N> samples{};
+  std::array<dds_sample_info_t, N> infos{};
+  for (;;) {
+    samples.fill(nullptr);
+    const dds_return_t n = dds_take(reader, samples.data(), infos.data(), N, N);
+    if (n <= 0) return;
+    for (dds_return_t i = 0; i < n; ++i) on_sample(samples[i], infos[i]);
+    dds_return_loan(reader, samples.data(), n);
+    if (n < N) return;
+  }
+}
+
+// Results held for a publisher not yet known as a pool member: bounded, and dropped after a while (a
+// peer's status arrives within a second of its results; what stays unknown is not from a member).
+constexpr std::size_t kMaxHeldResults = 1024;
+constexpr auto kHoldResults = std::chrono::seconds(30);
+constexpr std::size_t kMaxClaims = 65536;
+
 // Opens the store; a damaged file is moved aside (kept for inspection, never deleted) and a new store is
 // started in its place, with `notice` saying so: the service keeps answering, durably, and reports the
 // loss of the earlier answers in ServiceStatus. Every other failure (0-byte, read-only, unopenable)
@@ -73,6 +93,11 @@ Service::Service(ServiceConfig config, JobRunner runner)
     throw std::invalid_argument(fmt::format("--service-id is longer than {} characters", seatpan_MAX_ID));
   if (config_.max_clients < 1) throw std::invalid_argument("--max-clients must be at least 1");
   if (config_.max_ids_per_writer < 1) throw std::invalid_argument("--max-ids-per-writer must be at least 1");
+  if (config_.pool.size() > seatpan_MAX_NAME)
+    throw std::invalid_argument(fmt::format("--pool is longer than {} characters", seatpan_MAX_NAME));
+  if (std::any_of(config_.pool.begin(), config_.pool.end(), [](char c) { return c <= ' ' || c > '~'; }))
+    throw std::invalid_argument("--pool must be printable ASCII without spaces");
+  replicas_ = ReplicaSet(config_.service_id);
   const dds_entity_t pp = domain_.participant.get();
   id_limit_.install(domain_.request_topic.get());  // before the reader exists (Cyclone's rule)
   {
@@ -99,6 +124,25 @@ Service::Service(ServiceConfig config, JobRunner runner)
     set_status_qos(q.get());
     status_writer_ = make_endpoint(dds_create_writer(pp, domain_.status_topic.get(), q.get(), nullptr),
                                    "dds_create_writer(ServiceStatus)");
+  }
+  if (pooled()) {
+    // The peers' statuses (membership), results (answered: stored, never recomputed) and progress (a
+    // running job's claim). Polled on the I/O thread's 50 ms tick; no listeners.
+    Qos sq;
+    set_status_qos(sq.get());
+    dds_qset_history(sq.get(), DDS_HISTORY_KEEP_LAST, 8);
+    status_reader_ = make_endpoint(dds_create_reader(pp, domain_.status_topic.get(), sq.get(), nullptr),
+                                   "dds_create_reader(ServiceStatus)");
+    Qos rq;
+    set_result_qos(rq.get());
+    set_lossless_reader(rq.get());
+    peer_result_reader_ = make_endpoint(dds_create_reader(pp, domain_.result_topic.get(), rq.get(), nullptr),
+                                        "dds_create_reader(DesignResult)");
+    Qos pq;
+    set_progress_qos(pq.get());
+    peer_progress_reader_ =
+        make_endpoint(dds_create_reader(pp, domain_.progress_topic.get(), pq.get(), nullptr),
+                      "dds_create_reader(Progress)");
   }
   waitset_ = Entity(dds_create_waitset(pp), "dds_create_waitset");
   read_condition_ =
@@ -148,13 +192,20 @@ void Service::resume_pending() {
              true);
       continue;
     }
+    resumed_.insert({p.client_id, p.request_id});
+    log_event("info", "request.resumed", {{"client_id", p.client_id}, {"request_id", p.request_id}});
+    if (pooled()) {
+      // Whose it is now is decided once the pool settled; answered meanwhile (a peer's result
+      // history arrives during the settling), it is dropped.
+      std::lock_guard lock(mutex_);
+      park(job);
+      continue;
+    }
     {
       std::lock_guard lock(mutex_);
       in_flight_.emplace(RequestKey{p.client_id, p.request_id}, job);
     }
-    resumed_.insert({p.client_id, p.request_id});
     queue_.push_beyond_capacity(job);
-    log_event("info", "request.resumed", {{"client_id", p.client_id}, {"request_id", p.request_id}});
   }
 }
 
@@ -171,20 +222,46 @@ void Service::run() {
              {"store_max_rows", config_.store_max_rows},
              {"max_clients", config_.max_clients},
              {"max_ids_per_writer", config_.max_ids_per_writer},
-             {"result_ttl_s", config_.result_ttl_s}});
+             {"result_ttl_s", config_.result_ttl_s},
+             {"pool", config_.pool}});
   auto last_status = Clock::now();
   while (!stopping_) {
     // A short timeout doubles as the tick of the request-deadline watchdog and the status heartbeat.
     check(dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(50)), "dds_waitset_wait");
     if (stopping_) break;
+    if (pooled()) {
+      take_statuses();
+      take_peer_results();
+      take_peer_progress();
+    }
     take_requests();
     answer_refused();
     check_deadlines();
+    if (pooled() && !settled_ &&
+        Clock::now() - started_ >= std::chrono::duration<double>(config_.pool_settle_s)) {
+      settled_ = true;
+      std::vector<std::string> members;
+      {
+        std::lock_guard lock(mutex_);
+        members.assign(replicas_.members().begin(), replicas_.members().end());
+      }
+      log_event("info", "pool.settled", {{"pool", config_.pool}, {"members", members}});
+      for (const auto& e : std::exchange(early_, {})) handle(e.sample, e.written);
+      rebalance_due_ = true;
+    }
     if (Clock::now() - last_status >= std::chrono::seconds(1)) {
       publish_status("running");
       reap_idle_clients();
       forget_unmatched_writers();
+      if (pooled()) {
+        resend_running_progress();
+        rebalance_due_ = true;  // also picks up what a missed status change left parked
+      }
       last_status = Clock::now();
+    }
+    if (settled_ && rebalance_due_) {
+      rebalance_due_ = false;
+      rebalance();
     }
   }
   shut_down();
@@ -202,14 +279,20 @@ void Service::take_requests() {
       return;
     }
     if (n == 0) return;
-    for (dds_return_t i = 0; i < n; ++i)
-      if (infos[i].valid_data) handle(*static_cast<const seatpan_DesignRequest*>(samples[i]));
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& r = *static_cast<const seatpan_DesignRequest*>(samples[i]);
+      if (pooled() && !settled_ && early_.size() < static_cast<std::size_t>(kReaderSamplesTotal))
+        early_.push_back({r, infos[i].source_timestamp});  // whose it is needs the peers
+      else
+        handle(r, infos[i].source_timestamp);
+    }
     dds_return_loan(request_reader_.get(), samples.data(), n);
     if (n < kBatch) return;
   }
 }
 
-void Service::handle(const seatpan_DesignRequest& r) {
+void Service::handle(const seatpan_DesignRequest& r, dds_time_t written) {
   const std::string client_id = bounded(r.client_id), request_id = bounded(r.request_id);
   try {
     if (client_id.empty()) {
@@ -240,13 +323,17 @@ void Service::handle(const seatpan_DesignRequest& r) {
                  "request.conflict");
     };
     const RequestKey key{client_id, request_id};
+    // In a pool every replica sees every request; only the one that wins its key answers it (a refusal
+    // or a stored answer as much as a computed one). The others park it, durably, until it is answered.
+    const bool lead = leads(key);
     bool in_flight = false, same_contents = false;
     {
       std::lock_guard lock(mutex_);
-      if (auto it = in_flight_.find(key); it != in_flight_.end()) {
-        in_flight = true;
-        same_contents = invalid.empty() && it->second->content_key == content_key;
-      }
+      for (const auto* table : {&in_flight_, &parked_})
+        if (auto it = table->find(key); it != table->end()) {
+          in_flight = true;
+          same_contents = invalid.empty() && it->second->content_key == content_key;
+        }
     }
     // The client's writer history redelivers (once, at the match) requests this run resumed from the
     // store: the resumed job answers them, a second answer would be a second final result.
@@ -256,6 +343,7 @@ void Service::handle(const seatpan_DesignRequest& r) {
                 {{"client_id", client_id}, {"request_id", request_id}});
       return;  // the job already queued or running answers it: still exactly one final result
     }
+    if (!lead && (in_flight || !invalid.empty())) return;  // the winner refuses it
     // An invalid request is answered with its own reason, whatever was sent before under its id.
     if (!invalid.empty()) return answer_now(seatpan_INVALID_REQUEST, invalid, "request.invalid");
     if (in_flight) return conflict();
@@ -273,17 +361,25 @@ void Service::handle(const seatpan_DesignRequest& r) {
       same.reset();
     }
     if (stored) {
-      if (stored->content_key != content_key) return conflict();
+      // An empty key: a peer's result stored before its request arrived here (its contents unknown).
+      if (stored->content_key != content_key && !stored->content_key.empty())
+        return lead ? conflict() : void();
       if (resumed_here) {
         log_event("info", "request.duplicate_resumed",
                   {{"client_id", client_id}, {"request_id", request_id}});
+        return;
+      }
+      // Answered in the pool already. A request written before this replica started is its client's
+      // history redelivered at the match, not a new ask: answering it would be a second final result.
+      if (pooled() && (!lead || written < started_wall_)) {
+        log_event("info", "request.answered_before", {{"client_id", client_id}, {"request_id", request_id}});
         return;
       }
       log_event("info", "request.replayed", {{"client_id", client_id}, {"request_id", request_id}});
       finish(client_id, request_id, r.seq, content_key, std::move(stored->answer), false);
       return;
     }
-    if (same) {
+    if (same && lead) {
       log_event("info", "request.reused", {{"client_id", client_id}, {"request_id", request_id}});
       same->message = "reused the result of an identical earlier request";
       finish(client_id, request_id, r.seq, content_key, std::move(*same), true);
@@ -297,6 +393,19 @@ void Service::handle(const seatpan_DesignRequest& r) {
     job->spec = spec;
     job->deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(config_.request_timeout_s));
+    if (!lead) {
+      // Recorded as the winner records it, so that a takeover (also after this replica restarts)
+      // has it; a failure only costs that durability: the winner still has the request.
+      try {
+        store_->put_pending(client_id, request_id, r.seq, content_key, app::to_json(spec).dump());
+        store_ok();
+      } catch (const std::exception& e) {
+        store_failed(e.what());
+      }
+      std::lock_guard lock(mutex_);
+      park(job);
+      return;
+    }
     // Admission. Only the I/O thread pushes, so a queue that has room now still has room at the push.
     // A request is durable (its store row committed) before it is queued: a restarted service resumes
     // it even when the client's writer history no longer holds it. A BUSY request was not accepted and
@@ -358,10 +467,48 @@ void Service::handle(const seatpan_DesignRequest& r) {
 
 void Service::work() {
   while (auto job = queue_.pop()) {
+    const RequestKey key{(*job)->client_id, (*job)->request_id};
+    if (pooled()) {
+      // Whose it is may have changed while it waited (a replica joined, a peer claimed or answered it).
+      std::lock_guard lock(mutex_);
+      if (!should_run(**job)) {
+        in_flight_.erase(key);
+        if (!(*job)->answered_elsewhere) park(*job);
+        log_event("info", "request.handed_over",
+                  {{"client_id", key.first},
+                   {"request_id", key.second},
+                   {"to", replicas_.winner(key.first, key.second)}});
+        continue;
+      }
+      (*job)->started = true;
+    }
     ++running_;
     const auto t0 = Clock::now();
     Answer a = execute(**job);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (pooled()) {
+      // A peer answered it, or has the better claim, or this replica stops with live peers: no result
+      // from here (the peer's is, or will be, the one final result).
+      const int why = (*job)->reason;
+      const bool yielded = (*job)->answered_elsewhere || why == static_cast<int>(CancelReason::yielded) ||
+                           (why == static_cast<int>(CancelReason::stopping) && hand_over_);
+      if (yielded) {
+        {
+          std::lock_guard lock(mutex_);
+          in_flight_.erase(key);
+          if (!(*job)->answered_elsewhere && !stopping_) {
+            (*job)->cancel = false;
+            (*job)->reason = static_cast<int>(CancelReason::none);
+            (*job)->started = false;
+            park(*job);
+          }
+        }
+        log_event("info", "job.yielded",
+                  {{"request_id", key.second}, {"answered_elsewhere", (*job)->answered_elsewhere.load()}});
+        --running_;
+        continue;
+      }
+    }
     const seatpan_Status status =
         finish((*job)->client_id, (*job)->request_id, (*job)->seq, (*job)->content_key, std::move(a), true);
     {
@@ -379,6 +526,7 @@ Answer Service::execute(Job& job) {
   const auto t0 = Clock::now();
   log_event("info", "job.start", {{"request_id", job.request_id}, {"model", job.spec.model}});
   Answer a;
+  if (pooled()) publish_progress(job, {0, job.spec.maxeval, 0.0, 0.0, "started"});  // the claim
   try {
     if (config_.job_delay_s > 0) {
       const auto until = t0 + std::chrono::duration_cast<Clock::duration>(
@@ -486,7 +634,11 @@ std::string Service::store_problem() {
   return store_notice_.empty() ? store_problem_ : store_problem_ + "; " + store_notice_;
 }
 
-void Service::publish_progress(const Job& job, const app::Progress& p) {
+void Service::publish_progress(Job& job, const app::Progress& p) {
+  {
+    std::lock_guard lock(job.progress_mutex);
+    job.last_progress = p;
+  }
   seatpan_Progress s{};
   copy_bounded(s.client_id, job.client_id, "client_id");
   copy_bounded(s.request_id, job.request_id, "request_id");
@@ -521,6 +673,7 @@ void Service::publish_status(const char* state) {
   s.max_clients = static_cast<std::uint32_t>(config_.max_clients);
   const std::string problem = store_problem();
   copy_bounded(s.store, problem.empty() ? "ok" : "degraded", "store");
+  copy_bounded(s.pool, config_.pool, "pool");
   std::snprintf(s.store_problem, sizeof s.store_problem, "%s", problem.c_str());
   if (const dds_return_t rc = dds_write(status_writer_.get(), &s); rc < 0)
     log_event("warn", "status.write_failed", {{"reason", dds_strretcode(rc)}});
@@ -629,9 +782,239 @@ void Service::forget_unmatched_writers() {
   }
 }
 
+// ---- Replicas (docs/service.md, "Replicas") ----------------------------------------------------------
+
+bool Service::leads(const RequestKey& key) {
+  if (!pooled()) return true;
+  std::lock_guard lock(mutex_);
+  return replicas_.wins(key.first, key.second);
+}
+
+bool Service::claimed_elsewhere(const RequestKey& key) {
+  const auto it = claims_.find(key);
+  return it != claims_.end() && it->second != config_.service_id && replicas_.contains(it->second);
+}
+
+bool Service::should_run(const Job& job) {
+  if (!pooled()) return true;
+  const RequestKey key{job.client_id, job.request_id};
+  return !job.answered_elsewhere && replicas_.wins(key.first, key.second) && !claimed_elsewhere(key);
+}
+
+void Service::park(const JobPtr& job) { parked_[{job->client_id, job->request_id}] = job; }
+
+std::optional<Service::Guid> Service::participant_of(dds_entity_t reader, dds_instance_handle_t writer) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, writer);
+  if (!ep) return std::nullopt;  // no longer matched
+  Guid g{};
+  static_assert(sizeof ep->participant_key.v == std::tuple_size_v<Guid>);
+  std::memcpy(g.data(), ep->participant_key.v, g.size());
+  dds_builtintopic_free_endpoint(ep);
+  return g;
+}
+
+void Service::join(const std::string& service_id) {
+  std::lock_guard lock(mutex_);
+  if (!replicas_.add(service_id)) return;
+  rebalance_due_ = true;
+  log_event("info", "pool.joined", {{"service_id", service_id}, {"members", replicas_.members().size()}});
+}
+
+void Service::leave(const std::string& service_id, const std::string& why) {
+  peers_.erase(service_id);
+  std::lock_guard lock(mutex_);
+  if (!replicas_.remove(service_id)) return;
+  std::erase_if(claims_, [&](const auto& kv) { return kv.second == service_id; });
+  rebalance_due_ = true;
+  log_event("info", "pool.left",
+            {{"service_id", service_id}, {"reason", why}, {"members", replicas_.members().size()}});
+}
+
+void Service::take_statuses() {
+  take_all<8>(status_reader_.get(), [&](void* p, const dds_sample_info_t& info) {
+    const auto& s = *static_cast<const seatpan_ServiceStatus*>(p);
+    const std::string id = bounded(s.service_id);  // a key field: valid in an invalid sample too
+    if (id == config_.service_id) return;
+    const auto peer = peers_.find(id);
+    if (!info.valid_data) {
+      // Disposed (stopped) or no writer alive (lease expired): only the member's own writer, or Cyclone's
+      // verdict that no writer is left, takes it out.
+      if (peer != peers_.end() && (info.publication_handle == peer->second.status_writer ||
+                                   info.instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE))
+        leave(id,
+              info.instance_state == DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE ? "disposed" : "liveliness lost");
+      return;
+    }
+    if (bounded(s.pool) != config_.pool) return;
+    const auto who = participant_of(status_reader_.get(), info.publication_handle);
+    if (!who) return;
+    if (peer != peers_.end() && peer->second.participant != *who) return;  // a second claim on a live id
+    peer_ids_[*who] = id;
+    if (bounded(s.state) == "running") {
+      peers_[id] = {*who, info.publication_handle};
+      join(id);
+    } else {
+      leave(id, bounded(s.state));
+    }
+  });
+  // A killed peer disposes nothing: its writer is unmatched once its lease expired.
+  std::vector<dds_instance_handle_t> handles(256);
+  const dds_return_t n = dds_get_matched_publications(status_reader_.get(), handles.data(), handles.size());
+  if (n < 0 || static_cast<std::size_t>(n) > handles.size()) return;
+  handles.resize(static_cast<std::size_t>(n));
+  std::vector<std::string> gone;
+  for (const auto& [id, peer] : peers_)
+    if (std::find(handles.begin(), handles.end(), peer.status_writer) == handles.end()) gone.push_back(id);
+  for (const auto& id : gone) leave(id, "unmatched");
+}
+
+void Service::take_peer_results() {
+  take_all<16>(peer_result_reader_.get(), [&](void* p, const dds_sample_info_t& info) {
+    if (!info.valid_data) return;
+    const auto& s = *static_cast<const seatpan_DesignResult*>(p);
+    if (bounded(s.service_id) == config_.service_id) return;  // its own, delivered locally
+    const auto who = participant_of(peer_result_reader_.get(), info.publication_handle);
+    if (!who) return;
+    PeerResult r{*who,
+                 bounded(s.service_id),
+                 bounded(s.client_id),
+                 bounded(s.request_id),
+                 answer_from_sample(s),
+                 Clock::now()};
+    if (held_results_.size() >= kMaxHeldResults) held_results_.pop_front();
+    held_results_.push_back(std::move(r));
+  });
+  // Accepted from a participant that publishes the status of the pool member the result names (as a
+  // client accepts it): a peer outside the pool cannot mark requests answered.
+  const auto now = Clock::now();
+  for (auto it = held_results_.begin(); it != held_results_.end();) {
+    const auto id = peer_ids_.find(it->participant);
+    if (id != peer_ids_.end() && id->second == it->service_id) {
+      answered_elsewhere(std::move(*it));
+      it = held_results_.erase(it);
+    } else if (now - it->received > kHoldResults) {
+      log_event(
+          "warn", "pool.result_ignored",
+          {{"service_id", it->service_id}, {"request_id", it->request_id}, {"reason", "not a pool member"}});
+      it = held_results_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void Service::answered_elsewhere(PeerResult r) {
+  const RequestKey key{r.client_id, r.request_id};
+  // Stored as if computed here (first answer wins), so that this replica never recomputes it: not for a
+  // replay, nor for identical contents (the QUEUED row's content key stays). INVALID_REQUEST and BUSY
+  // are not stored by any replica; the request is answered all the same.
+  try {
+    if (r.answer.status == seatpan_INVALID_REQUEST || r.answer.status == seatpan_BUSY)
+      store_->drop_pending(r.client_id, r.request_id);
+    else
+      store_->put(r.client_id, r.request_id, "", r.answer);
+    store_ok();
+  } catch (const std::exception& e) {
+    store_failed(e.what());
+  }
+  bool known = false;
+  {
+    std::lock_guard lock(mutex_);
+    known = parked_.erase(key) > 0;
+    claims_.erase(key);
+    if (auto it = in_flight_.find(key); it != in_flight_.end()) {
+      known = true;
+      it->second->answered_elsewhere = true;
+      cancel_job(*it->second, CancelReason::yielded);
+    }
+  }
+  if (known)
+    log_event("info", "request.answered_elsewhere",
+              {{"client_id", r.client_id}, {"request_id", r.request_id}, {"by", r.service_id}});
+}
+
+void Service::take_peer_progress() {
+  take_all<16>(peer_progress_reader_.get(), [&](void* p, const dds_sample_info_t& info) {
+    if (!info.valid_data) return;
+    const auto& s = *static_cast<const seatpan_Progress*>(p);
+    if (bounded(s.phase) == "queued") return;  // queued is not running: no claim (a joiner may take it)
+    const auto who = participant_of(peer_progress_reader_.get(), info.publication_handle);
+    if (!who) return;
+    const auto id = peer_ids_.find(*who);
+    if (id == peer_ids_.end() || id->second == config_.service_id) return;
+    const RequestKey key{bounded(s.client_id), bounded(s.request_id)};
+    std::lock_guard lock(mutex_);
+    if (!replicas_.contains(id->second)) return;
+    const auto mine = in_flight_.find(key);
+    if (mine == in_flight_.end() && !parked_.contains(key)) return;  // bounded by what this one holds
+    if (claims_.size() >= kMaxClaims && !claims_.contains(key)) return;
+    claims_[key] = id->second;
+    // Both running it (their views of the pool differed): the one with the lower weight yields.
+    if (mine != in_flight_.end() && mine->second->started &&
+        rendezvous_weight(id->second, key.first, key.second) >
+            rendezvous_weight(config_.service_id, key.first, key.second)) {
+      log_event("info", "job.yield", {{"request_id", key.second}, {"to", id->second}});
+      cancel_job(*mine->second, CancelReason::yielded);
+    }
+  });
+}
+
+void Service::rebalance() {
+  std::vector<JobPtr> take;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto it = parked_.begin(); it != parked_.end();) {
+      if (replicas_.wins(it->first.first, it->first.second) && !claimed_elsewhere(it->first)) {
+        in_flight_[it->first] = it->second;
+        take.push_back(it->second);
+        it = parked_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  for (const JobPtr& job : take) {
+    // Beyond the queue's capacity if need be: the pool admitted it once.
+    queue_.push_beyond_capacity(job);
+    log_event("info", "request.taken_over", {{"client_id", job->client_id}, {"request_id", job->request_id}});
+    publish_progress(*job, {0, job->spec.maxeval, 0.0, 0.0, "queued"});
+  }
+}
+
+void Service::resend_running_progress() {
+  // A running job's last progress, once a second: a peer that joined since (or lost a best-effort
+  // sample) learns the claim within a second, however long one evaluation takes.
+  std::vector<JobPtr> running;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [key, job] : in_flight_)
+      if (job->started) running.push_back(job);
+  }
+  for (const JobPtr& job : running) {
+    app::Progress p;
+    {
+      std::lock_guard lock(job->progress_mutex);
+      p = job->last_progress;
+    }
+    publish_progress(*job, p);
+  }
+}
+
 void Service::shut_down() {
   log_event("info", "stopping", {{"in_flight", running_.load()}, {"queued", queue_.size()}});
   publish_status("stopping");
+  if (pooled()) {
+    // With live peers, a stopping replica hands its work over at once: "stopping" takes it out of their
+    // pool, they take over what it won (its rows stay QUEUED here), so it answers nothing more itself.
+    std::lock_guard lock(mutex_);
+    hand_over_ = replicas_.members().size() > 1;
+  }
+  if (hand_over_) {
+    log_event("info", "pool.hand_over", {{"queued", queue_.size()}, {"running", running_.load()}});
+    for (const JobPtr& job : queue_.close_and_drain()) cancel_job(*job, CancelReason::stopping);
+    std::lock_guard lock(mutex_);
+    for (auto& [id, job] : in_flight_) cancel_job(*job, CancelReason::stopping);
+  }
   // Queued jobs have not started: they are cancelled at once. Running ones get the grace period.
   for (const JobPtr& job : queue_.close_and_drain()) {
     cancel_job(*job, CancelReason::stopping);

@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   cli.add_option("--allowed-mesh", meshes, "comma-separated mesh levels this service accepts")
       ->capture_default_str();
   cli.add_option("--service-id", config.service_id, "service id (default: host:pid)");
+  cli.add_option("--pool", config.pool,
+                 "share the work with the services of this pool on the domain (replicas; default: none, "
+                 "answer every request alone)");
   cli.add_option("--result-ttl", config.result_ttl_s,
                  "seconds after which an idle client's instances are released")
       ->check(dds::kPositiveSeconds)

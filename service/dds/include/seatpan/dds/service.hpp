@@ -2,9 +2,11 @@
 // seatpan-service: DesignRequest in, DesignResult out. One I/O thread owns the DDS reads (a WaitSet:
 // never work inside a listener, which runs on Cyclone's own threads), a bounded queue admits jobs, a
 // pool of worker threads runs them and writes results (Cyclone writers are thread-safe).
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "seatpan/dds/answer.hpp"
 #include "seatpan/dds/bounded_queue.hpp"
 #include "seatpan/dds/domain.hpp"
+#include "seatpan/dds/replica_set.hpp"
 #include "seatpan/dds/request_spec.hpp"
 #include "seatpan/dds/result_store.hpp"
 #include "seatpan/dds/writer_id_limit.hpp"
@@ -39,6 +42,10 @@ struct ServiceConfig {
   std::size_t store_max_rows = kDefaultStoreRows;  // beyond, the oldest answers are evicted
   std::string service_id;                          // default: host:pid
   RequestPolicy policy;
+  // Replicas (docs/service.md, "Replicas"): services announcing the same non-empty pool share the work;
+  // empty: this service answers every request alone (the behaviour before pools).
+  std::string pool;
+  double pool_settle_s = 2;  // a replica learns its peers this long before it computes anything
 };
 
 using JobRunner =
@@ -62,7 +69,8 @@ class Service {
 
  private:
   using Clock = std::chrono::steady_clock;
-  enum class CancelReason : int { none = 0, timeout = 1, stopping = 2 };
+  // yielded: another replica answered the request or has the better claim on it (pool only).
+  enum class CancelReason : int { none = 0, timeout = 1, stopping = 2, yielded = 3 };
   struct Job {
     std::string client_id, request_id, content_key;
     unsigned long long seq = 0;
@@ -70,12 +78,18 @@ class Service {
     Clock::time_point deadline;
     std::atomic<bool> cancel{false};
     std::atomic<int> reason{0};
+    // Pool only: a result from another replica arrived (set by the I/O thread); a worker started it.
+    std::atomic<bool> answered_elsewhere{false}, started{false};
+    std::mutex progress_mutex;  // guards last_progress (workers write it, the I/O thread re-sends it)
+    app::Progress last_progress;
   };
   using JobPtr = std::shared_ptr<Job>;
+  // A request is identified by (client id, request id): request ids are only unique per client.
+  using RequestKey = std::pair<std::string, std::string>;
 
   void resume_pending();
   void take_requests();
-  void handle(const seatpan_DesignRequest& r);
+  void handle(const seatpan_DesignRequest& r, dds_time_t written);
   void work();
   Answer execute(Job& job);
   void cancel_job(Job& job, CancelReason why);
@@ -95,7 +109,7 @@ class Service {
   void answer_refused();  // BUSY for the requests WriterIdLimit kept out of the reader
   void forget_unmatched_writers();
   void release_instances(const std::string& client_id);
-  void publish_progress(const Job& job, const app::Progress& p);
+  void publish_progress(Job& job, const app::Progress& p);
   void publish_status(const char* state);
   // A store operation failed / succeeded: the failure is logged and reported in ServiceStatus.
   void store_failed(const std::string& why);
@@ -105,6 +119,37 @@ class Service {
   void reap_idle_clients();
   void shut_down();
 
+  // Replicas (config_.pool non-empty; I/O thread unless said otherwise), docs/service.md "Replicas".
+  using Guid = std::array<unsigned char, 16>;  // a participant's GUID
+  struct Peer {
+    Guid participant{};
+    dds_instance_handle_t status_writer = 0;
+  };
+  struct PeerResult {  // a result published by another replica, kept until its publisher is known
+    Guid participant{};
+    std::string service_id, client_id, request_id;
+    Answer answer;
+    Clock::time_point received;
+  };
+  struct EarlyRequest {  // received before the pool settled: handled once the peers are known
+    seatpan_DesignRequest sample;
+    dds_time_t written;
+  };
+  bool pooled() const { return !config_.pool.empty(); }
+  bool leads(const RequestKey& key);  // this replica wins the key (always, alone); locks mutex_
+  bool should_run(const Job& job);    // under mutex_: wins, not claimed by a live peer, unanswered
+  bool claimed_elsewhere(const RequestKey& key);  // under mutex_
+  void park(const JobPtr& job);                   // under mutex_: not ours (now); kept until answered
+  void take_statuses();                           // membership, from the peers' ServiceStatus
+  void take_peer_results();                       // answered by another replica: stored, never recomputed
+  void take_peer_progress();                      // a peer's running job: its claim
+  void answered_elsewhere(PeerResult r);
+  void join(const std::string& service_id);
+  void leave(const std::string& service_id, const std::string& why);
+  void rebalance();                // parked requests this replica now wins go to its queue
+  void resend_running_progress();  // the claims' heartbeat
+  std::optional<Guid> participant_of(dds_entity_t reader, dds_instance_handle_t writer);
+
   ServiceConfig config_;
   JobRunner runner_;
   WriterIdLimit id_limit_;    // outlives domain_: it is the request topic's filter
@@ -113,11 +158,10 @@ class Service {
   Domain domain_;
   Entity request_reader_, result_writer_, progress_writer_, status_writer_;
   Entity waitset_, read_condition_, stop_condition_;
+  Entity status_reader_, peer_result_reader_, peer_progress_reader_;  // pool only
   BoundedQueue<JobPtr> queue_;
   std::vector<std::thread> workers_;
 
-  // A request is identified by (client id, request id): request ids are only unique per client.
-  using RequestKey = std::pair<std::string, std::string>;
   std::mutex mutex_;                        // guards in_flight_ and client_seen_
   std::map<RequestKey, JobPtr> in_flight_;  // queued or running
   std::set<RequestKey> resumed_;            // resumed from the store by this run (I/O thread only)
@@ -129,6 +173,18 @@ class Service {
   std::atomic<unsigned> running_{0};
   std::atomic<unsigned long long> served_{0}, computed_{0}, rejected_{0};
   const Clock::time_point started_ = Clock::now();
+  const dds_time_t started_wall_ = dds_time();  // requests written before it are a history's redelivery
+
+  // Pool state. replicas_, parked_ and claims_ are guarded by mutex_; the rest is the I/O thread's.
+  ReplicaSet replicas_{""};                   // set to this service's id in the constructor
+  std::map<RequestKey, JobPtr> parked_;       // requests another replica wins: kept until answered
+  std::map<RequestKey, std::string> claims_;  // a live peer is running the request (its progress)
+  std::map<std::string, Peer> peers_;         // running pool members by service id
+  std::map<Guid, std::string> peer_ids_;      // participant -> service id, of every pool member seen
+  std::deque<PeerResult> held_results_;       // from participants not (yet) known as pool members
+  std::vector<EarlyRequest> early_;           // until the pool settled
+  bool settled_ = false, rebalance_due_ = false;
+  std::atomic<bool> hand_over_{false};  // stopping with live peers: queued and running work is left to them
 };
 
 }  // namespace seatpan::dds
