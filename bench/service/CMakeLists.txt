@@ -6,3 +6,7 @@ if(NOT TARGET seatpan_dds)
 endif()
 add_executable(bench_service bench_service.cpp)
 target_link_libraries(bench_service PRIVATE seatpan_dds seatpan_app CLI11::CLI11 fmt::fmt)
+
+# Replicas: throughput with 1, 2, 4 replicas, overhead and discovery up to 8 (replicas.sh drives it).
+add_executable(bench_replicas bench_replicas.cpp)
+target_link_libraries(bench_replicas PRIVATE seatpan_dds seatpan_app CLI11::CLI11 fmt::fmt)
