@@ -75,7 +75,9 @@ int main(int argc, char** argv) {
                             1e3 * r->answer.result.elapsed_s);
     }
     std::sort(overhead_ms.begin(), overhead_ms.end());
-    const auto at = [&](double p) { return overhead_ms[static_cast<std::size_t>(p * (overhead_ms.size() - 1))]; };
+    const auto at = [&](double p) {
+      return overhead_ms[static_cast<std::size_t>(p * (overhead_ms.size() - 1))];
+    };
     fmt::print("replicas {}: {} sequential {} requests, overhead ms median {:.3f} p90 {:.3f} max {:.3f}\n",
                replicas, requests, model, at(0.5), at(0.9), at(1.0));
     fmt::print("OVERHEAD_MEDIAN_MS {:.4f}\n", at(0.5));
@@ -96,9 +98,11 @@ int main(int argc, char** argv) {
   }
   std::string shares;
   for (const auto& [sid, n] : by_service) shares += fmt::format(" {}={}", sid, n);
-  fmt::print("replicas {}: {} {} requests: {} answered ({} OK, {} lost, {} duplicates) in {:.2f} s = {:.2f} requests/s;{}\n",
-             replicas, requests, model, got.size(), ok, ids.size() - got.size(), duplicates, s,
-             got.size() / s, shares);
+  fmt::print(
+      "replicas {}: {} {} requests: {} answered ({} OK, {} lost, {} duplicates) in {:.2f} s = {:.2f} "
+      "requests/s;{}\n",
+      replicas, requests, model, got.size(), ok, ids.size() - got.size(), duplicates, s, got.size() / s,
+      shares);
   fmt::print("THROUGHPUT {:.4f}\n", got.size() / s);
   return got.size() == ids.size() && ok == got.size() ? 0 : 1;
 }

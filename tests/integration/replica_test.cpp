@@ -3,6 +3,8 @@
 // live replicas). A SIGKILLed replica's requests are taken over by the survivors, a replica that joins
 // takes a share, and the client counts exactly one result per request, equal to one service alone.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <map>
 #include <set>
@@ -97,6 +99,53 @@ TEST_F(ServiceTest, ThreeReplicasAnswerEveryRequestOnceThroughAKill) {
     else
       EXPECT_TRUE(r.service_id == "replica-b" || r.service_id == two.winner("replica-client", id)) << id;
   }
+
+  // replica-b comes back with its store: it wins its keys again, and answers none of them a second
+  // time (its QUEUED rows meet the peers' results, the client's redelivered history is not a new ask).
+  // The log file is the same (appended): counts before and after the restart.
+  const auto published_before = lines_of(replicas_[1].log, {"\"event\":\"result.published\""}).size();
+  const auto started_before = lines_of(replicas_[1].log, {"\"event\":\"job.start\""}).size();
+  Replica& back = start_replica("replica-b", pool_flags("0.25"));
+  ASSERT_FALSE(HasFailure());
+  ASSERT_TRUE(wait_for_lines(back.log, {"\"event\":\"pool.settled\""}, 2, 20s));
+  std::this_thread::sleep_for(3s);
+  client.await_all(all, 0s, &duplicates);
+  EXPECT_EQ(duplicates, 0u) << "the replica that came back answered again";
+  EXPECT_EQ(lines_of(back.log, {"\"event\":\"result.published\""}).size(), published_before);
+  EXPECT_EQ(lines_of(back.log, {"\"event\":\"job.start\""}).size(), started_before) << "it computed again";
+}
+
+TEST_F(ServiceTest, AStoppingReplicaHandsItsWorkOver) {
+  for (const char* id : {"replica-a", "replica-b"}) start_replica(id, pool_flags("0.3"));
+  ASSERT_FALSE(HasFailure());
+  wait_for_pool(replicas_, 1);
+  ASSERT_FALSE(HasFailure());
+  dds::Client client(domain(), "replica-client");
+  ASSERT_TRUE(client.wait_for_service(20s));
+  std::set<std::string> all;
+  for (int i = 0; i < 20; ++i) all.insert(client.publish(spec_for(i)));
+  std::set<std::string> pending = all;
+  std::map<std::string, dds::Received> got;
+  while (got.size() < 4) {
+    auto r = client.await_any(pending, 60s);
+    ASSERT_TRUE(r) << "no result within 60 s after " << got.size();
+    pending.erase(r->request_id);
+    got.emplace(r->request_id, std::move(*r));
+  }
+  Replica& a = replicas_[0];
+  ASSERT_EQ(kill(a.pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(a.pid, &status, 0), a.pid);
+  a.pid = -1;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  for (auto& [id, r] : client.await_all(pending, 120s)) got.emplace(id, std::move(r));
+  ASSERT_EQ(got.size(), all.size()) << "requests never answered after a replica stopped";
+  std::this_thread::sleep_for(2s);
+  std::size_t duplicates = 0;
+  client.await_all(all, 0s, &duplicates);
+  EXPECT_EQ(duplicates, 0u);
+  for (const auto& [id, r] : got) EXPECT_EQ(r.answer.status, seatpan_OK) << r.answer.message;  // no CANCELLED
+  EXPECT_EQ(lines_of(a.log, {"\"event\":\"pool.hand_over\""}).size(), 1u);
 }
 
 TEST_F(ServiceTest, AReplicaJoiningMidRunTakesAShare) {
