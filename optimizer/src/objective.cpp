@@ -34,7 +34,8 @@ const TermValue& ObjectiveValue::term(const std::string& name) const {
 }
 
 Objective::Objective(Weights weights, DiscSelection discs, References references) : discs_(std::move(discs)) {
-  // In StandardTerm's order (stht, then pressure): ObjectiveValue::term(StandardTerm) indexes by it.
+  // In StandardTerm's order (stht, pressure, head_aw, head_vdv): ObjectiveValue::term(StandardTerm)
+  // indexes by it.
   add_term({"stht", weights.stht, [](const Metrics& m) { return m.stht_peak; }, references.stht});
   add_term({"pressure", weights.pressure,
             [sel = discs_](const Metrics& m) {
@@ -42,8 +43,12 @@ Objective::Objective(Weights weights, DiscSelection discs, References references
               return worst ? worst->max_mpa : kNaN;
             },
             references.disc_pressure_mpa});
-  if (weights.stht == 0.0 && weights.pressure == 0.0)
-    throw std::invalid_argument("objective: weights (stht, pressure) must not both be zero");
+  add_term({"head_aw", weights.head_aw, [](const Metrics& m) { return m.head_aw_ms2; }, references.head_aw_ms2});
+  add_term({"head_vdv", weights.head_vdv, [](const Metrics& m) { return m.head_vdv_ms175; },
+            references.head_vdv_ms175});
+  if (weights.stht == 0.0 && weights.pressure == 0.0 && weights.head_aw == 0.0 && weights.head_vdv == 0.0)
+    throw std::invalid_argument(
+        "objective: weights (stht, pressure, head_aw, head_vdv) must not all be zero");
 }
 
 void Objective::add_term(Term term) {

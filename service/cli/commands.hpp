@@ -6,6 +6,7 @@ namespace seatpan::cli {
 void register_modes(CLI::App& app);
 void register_stht(CLI::App& app);
 void register_pressure(CLI::App& app);
+void register_comfort(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_optimize(CLI::App& app);
 void register_export(CLI::App& app);

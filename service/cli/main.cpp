@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   seatpan::cli::register_modes(app);
   seatpan::cli::register_stht(app);
   seatpan::cli::register_pressure(app);
+  seatpan::cli::register_comfort(app);
   seatpan::cli::register_sweep(app);
   seatpan::cli::register_optimize(app);
   seatpan::cli::register_export(app);

@@ -6,6 +6,7 @@
 #include "seatpan/app/model_evaluator.hpp"
 #include "seatpan/app/progress_meter.hpp"
 #include "seatpan/app/schema.hpp"
+#include "seatpan/app/vibration.hpp"
 
 namespace seatpan::cli {
 
@@ -13,7 +14,7 @@ void register_optimize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "find the seat-pan angle minimising the weighted STHT + disc-pressure objective");
   const auto c = add_job_options(*cmd, {app::Group::model, app::Group::range, app::Group::weights,
-                                        app::Group::excitation, app::Group::search});
+                                        app::Group::excitation, app::Group::vibration, app::Group::search});
   cmd->callback([c] {
     const auto& s = c->spec;
     const auto r = app::run_job(s, [meter = app::ProgressMeter()](const app::Progress& p) {
@@ -35,8 +36,12 @@ void register_optimize(CLI::App& app) {
     fmt::print("optimal seat-pan angle: {:.3f} deg   ({} over {:.0f}..{:.0f} deg, weights {},{})\n",
                r.optimal_angle_deg, app::ModelEvaluator(s).name(), s.angle_min_deg, s.angle_max_deg,
                s.weight_stht, s.weight_pressure);
-    fmt::print("objective J = {:.5f} = {:.5f} (STHT) + {:.5f} (disc pressure)\n", r.objective, r.stht_term,
+    fmt::print("objective J = {:.5f} = {:.5f} (STHT) + {:.5f} (disc pressure)", r.objective, r.stht_term,
                r.pressure_term);
+    if (app::comfort_weighted(s))
+      fmt::print(" + {:.5f} (head a_w) + {:.5f} (head VDV)\nunder {}: head a_w {:.4f} m/s^2, VDV {:.4f} m/s^1.75",
+                 r.head_aw_term, r.head_vdv_term, s.vibration.form, r.head_aw_ms2, r.head_vdv_ms175);
+    fmt::print("\n");
     fmt::print("STHT peak {:.4f} at {:.3f} Hz; max disc pressure ({}) {:.4f} MPa at {}\n", r.stht_peak,
                r.stht_peak_frequency_hz, r.disc_selection, r.disc_pressure_max_mpa, r.disc_pressure_level);
     for (const auto& b : r.flat_bands)

@@ -7,6 +7,7 @@
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/progress_meter.hpp"
 #include "seatpan/app/schema.hpp"
+#include "seatpan/app/vibration.hpp"
 
 namespace seatpan::cli {
 
@@ -16,7 +17,8 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 void register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "evaluate a grid of seat-pan angles (STHT peak, disc pressure, J)");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::weights, app::Group::excitation});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::weights, app::Group::excitation,
+                                         app::Group::vibration});
   struct Grid {
     double from_deg = 0.0, to_deg = 0.0, step_deg = 0.0;
   };
@@ -41,10 +43,18 @@ void register_sweep(CLI::App& app) {
                         {"disc_pressure_max_mpa", number(row.disc_pressure_max_mpa)},
                         {"disc_pressure_level", row.disc_pressure_level},
                         {"objective", row.objective}});
+      if (app::comfort_weighted(spec))
+        for (std::size_t i = 0; i < r.rows.size(); ++i) {
+          rows[i]["head_aw_ms2"] = number(r.rows[i].head_aw_ms2);
+          rows[i]["head_vdv_ms175"] = number(r.rows[i].head_vdv_ms175);
+        }
       print_json({{"model", app::name(spec.model)},
                   {"mesh", app::name(spec.mesh)},
                   {"weights", {spec.weight_stht, spec.weight_pressure}},
                   {"disc", spec.disc},
+                  {"weight_head_aw", spec.weight_head_aw},
+                  {"weight_head_vdv", spec.weight_head_vdv},
+                  {"excitation", spec.vibration.form},
                   {"rows", rows},
                   {"best_angle_deg", r.rows.at(r.best).angle_deg},
                   {"flat_band_deg", app::flat_bands_json(r.flat_bands)},
@@ -52,10 +62,13 @@ void register_sweep(CLI::App& app) {
                   {"elapsed_s", r.elapsed_s}});
       return;
     }
-    fmt::print("{:>10} {:>12} {:>14} {:>10}\n", "angle", "STHT peak", "P max [MPa]", "J");
+    const bool comfort = app::comfort_weighted(spec);
+    fmt::print("{:>10} {:>12} {:>14} {:>10}{}\n", "angle", "STHT peak", "P max [MPa]", "J",
+               comfort ? fmt::format(" {:>14} {:>16}", "head a_w [m/s2]", "head VDV") : "");
     for (const auto& row : r.rows)
-      fmt::print("{:>10.2f} {:>12.4f} {:>14.4f} {:>10.4f}\n", row.angle_deg, row.stht_peak,
-                 row.disc_pressure_max_mpa, row.objective);
+      fmt::print("{:>10.2f} {:>12.4f} {:>14.4f} {:>10.4f}{}\n", row.angle_deg, row.stht_peak,
+                 row.disc_pressure_max_mpa, row.objective,
+                 comfort ? fmt::format(" {:>15.4f} {:>16.4f}", row.head_aw_ms2, row.head_vdv_ms175) : "");
     fmt::print("best: {:.2f} deg; {} evaluations, {:.1f} s\n", r.rows.at(r.best).angle_deg,
                r.evaluation_count, r.elapsed_s);
     for (const auto& b : r.flat_bands)

@@ -1,14 +1,21 @@
-add_executable(app_tests job_spec_test.cpp run_job_test.cpp schema_test.cpp progress_meter_test.cpp)
+add_executable(app_tests job_spec_test.cpp run_job_test.cpp schema_test.cpp progress_meter_test.cpp
+                         vibration_test.cpp comfort_job_test.cpp)
 target_link_libraries(app_tests PRIVATE seatpan_app seatpan_test_main)
 target_compile_definitions(app_tests PRIVATE SEATPAN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
                      TEST_FILTER "JobSpec*:JobSchema*:Progress*" PROPERTIES LABELS "unit")
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
-                     TEST_FILTER "-JobSpec*:JobSchema*:Progress*" PROPERTIES LABELS "verification")
+                     TEST_FILTER "-JobSpec*:JobSchema*:Progress*:ComfortSearch*" PROPERTIES LABELS "verification")
+# The FE spine through a search with a comfort term (minutes).
+gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
+                     TEST_FILTER "ComfortSearch*" PROPERTIES LABELS "slow" TIMEOUT 1500)
 
 # The command-line contract of docs/cli.md, checked on the built binary.
 add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:seatpan>)
 set_tests_properties(cli.contract PROPERTIES TIMEOUT 900 LABELS "slow")
+# `seatpan comfort` on lumped7: the contract's keys, CSV, refusals of bad excitations (cli_comfort.sh).
+add_test(NAME cli.comfort COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_comfort.sh $<TARGET_FILE:seatpan>)
+set_tests_properties(cli.comfort PROPERTIES TIMEOUT 600 LABELS "verification")
 # `seatpan report` runs gnuplot without a shell and fails clearly without it (cli_report.sh).
 add_test(NAME cli.report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:seatpan>)
 set_tests_properties(cli.report PROPERTIES TIMEOUT 900 LABELS "slow")

@@ -3,7 +3,7 @@
 if(NOT TARGET seatpan_dds)
   return()
 endif()
-add_executable(dds_unit_tests request_spec_test.cpp result_store_test.cpp answer_codec_test.cpp
+add_executable(dds_unit_tests request_spec_test.cpp request_comfort_test.cpp result_store_test.cpp answer_codec_test.cpp
                               bounded_queue_test.cpp)
-target_link_libraries(dds_unit_tests PRIVATE seatpan_dds seatpan_test_main)
+target_link_libraries(dds_unit_tests PRIVATE seatpan_dds seatpan_test_main fmt::fmt)
 gtest_discover_tests(dds_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "dds." PROPERTIES LABELS "unit")

@@ -224,6 +224,8 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
       {"angle_max_deg", [](auto& r, double v) { r.angle_max_deg = v; }},
       {"weight_stht", [](auto& r, double v) { r.weight_stht = v; }},
       {"weight_pressure", [](auto& r, double v) { r.weight_pressure = v; }},
+      {"weight_head_aw", [](auto& r, double v) { r.weight_head_aw = v; }},
+      {"weight_head_vdv", [](auto& r, double v) { r.weight_head_vdv = v; }},
       {"rms_g", [](auto& r, double v) { r.rms_g = v; }},
       {"fmin_hz", [](auto& r, double v) { r.fmin_hz = v; }},
       {"fmax_hz", [](auto& r, double v) { r.fmax_hz = v; }},
@@ -262,6 +264,7 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
       spec.body_mass_kg = r.body_mass_kg, spec.stature_m = r.stature_m;
       spec.angle_min_deg = r.angle_min_deg, spec.angle_max_deg = r.angle_max_deg;
       spec.weight_stht = r.weight_stht, spec.weight_pressure = r.weight_pressure;
+      spec.weight_head_aw = r.weight_head_aw, spec.weight_head_vdv = r.weight_head_vdv;
       spec.excitation = {r.rms_g, r.fmin_hz, r.fmax_hz, static_cast<int>(r.points)};
       spec.xtol_deg = r.xtol_deg, spec.maxeval = static_cast<int>(r.maxeval);
       const std::string job = job_rejection(spec);
@@ -270,7 +273,7 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
       EXPECT_NE(service.find("'" + l.key + "'"), std::string::npos) << service;
     }
   }
-  EXPECT_EQ(rows, 12);
+  EXPECT_EQ(rows, 14);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "seatpan/app/model_evaluator.hpp"
 #include "seatpan/app/schema.hpp"
+#include "seatpan/app/vibration.hpp"
 #include "seatpan/optimizer/driver.hpp"
 #include "seatpan/optimizer/errors.hpp"
 #include "seatpan/optimizer/sweep.hpp"
@@ -22,8 +23,28 @@ double value_or_nan(const std::optional<double>& v) {
 }
 
 Evaluation evaluation(const optimizer::EvaluationRecord& e) {
-  return {e.angle_deg(), e.objective, value_or_nan(e.stht_peak), value_or_nan(e.disc_pressure_max_mpa),
-          e.disc_pressure_level};
+  return {e.angle_deg(),
+          e.objective,
+          value_or_nan(e.stht_peak),
+          value_or_nan(e.disc_pressure_max_mpa),
+          e.disc_pressure_level,
+          value_or_nan(e.value.term(optimizer::StandardTerm::head_aw).value),
+          value_or_nan(e.value.term(optimizer::StandardTerm::head_vdv).value)};
+}
+
+optimizer::Objective objective_of(const JobSpec& spec) {
+  return optimizer::Objective(
+      optimizer::Weights{spec.weight_stht, spec.weight_pressure, spec.weight_head_aw, spec.weight_head_vdv},
+      optimizer::DiscSelection{spec.disc});
+}
+
+// A vibration other than the sine enters only the comfort terms: say so when none is weighted.
+std::vector<std::string> vibration_warnings(const JobSpec& spec) {
+  if (spec.vibration.form == "sine" || comfort_weighted(spec)) return {};
+  return {fmt::format("excitation '{}' enters only the comfort terms, and weight_head_aw and "
+                      "weight_head_vdv are 0: J is of the STHT and disc pressure alone (--weight-head-aw, "
+                      "--weight-head-vdv)",
+                      spec.vibration.form)};
 }
 
 optimizer::ProgressFn progress_of(const ProgressFn& progress) {
@@ -39,8 +60,7 @@ SweepResult run_sweep(const JobSpec& spec, double step_deg, const ProgressFn& pr
                       const std::atomic<bool>* cancel) {
   validate(spec);
   ModelEvaluator evaluator(spec);
-  optimizer::Objective objective(optimizer::Weights{spec.weight_stht, spec.weight_pressure},
-                                 optimizer::DiscSelection{spec.disc});
+  optimizer::Objective objective = objective_of(spec);
   optimizer::SweepOptions options;
   options.from_deg = spec.angle_min_deg;
   options.to_deg = spec.angle_max_deg;
@@ -61,7 +81,8 @@ SweepResult run_sweep(const JobSpec& spec, double step_deg, const ProgressFn& pr
   // A grid knows each edge to one step (the sweep's own resolution), so it is reported as located.
   for (const auto& b : r.bands)
     out.flat_bands.push_back({fmt::format("{:g}%", 100.0 * b.rtol), b.lo.front(), b.hi.front(), true});
-  out.warnings = r.warnings;
+  out.warnings = vibration_warnings(spec);
+  out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
   out.evaluation_count = r.evaluation_count;
   out.elapsed_s = r.elapsed_s;
   return out;
@@ -72,8 +93,7 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::at
   const auto t0 = std::chrono::steady_clock::now();
 
   ModelEvaluator evaluator(spec);
-  optimizer::Objective objective(optimizer::Weights{spec.weight_stht, spec.weight_pressure},
-                                 optimizer::DiscSelection{spec.disc});
+  optimizer::Objective objective = objective_of(spec);
   optimizer::OptimizeOptions options;
   options.lower = {spec.angle_min_deg};
   options.upper = {spec.angle_max_deg};
@@ -97,6 +117,10 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::at
   out.objective = r.optimum.objective;
   out.stht_term = r.optimum.value.term(optimizer::StandardTerm::stht).contribution;
   out.pressure_term = r.optimum.value.term(optimizer::StandardTerm::pressure).contribution;
+  out.head_aw_term = r.optimum.value.term(optimizer::StandardTerm::head_aw).contribution;
+  out.head_vdv_term = r.optimum.value.term(optimizer::StandardTerm::head_vdv).contribution;
+  out.head_aw_ms2 = r.metrics.head_aw_ms2;
+  out.head_vdv_ms175 = r.metrics.head_vdv_ms175;
   out.stht_peak = r.metrics.stht_peak;
   out.stht_peak_frequency_hz = r.metrics.stht_peak_frequency_hz;
   out.disc_pressure_max_mpa = value_or_nan(r.optimum.disc_pressure_max_mpa);
@@ -121,6 +145,8 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::at
                       "is as good as the optimum",
                       b.lo_deg, b.hi_deg, b.hi_deg - b.lo_deg));
   out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
+  const auto vw = vibration_warnings(spec);
+  out.warnings.insert(out.warnings.end(), vw.begin(), vw.end());
   out.nlopt_result = r.nlopt_result;
   // Warnings first: the DDS result bounds the message and truncates its end.
   for (const auto& w : out.warnings) out.message += "warning: " + w + "; ";

@@ -40,11 +40,19 @@ void to_json(json& j, const Evaluation& e) {
        {"stht_peak", number(e.stht_peak)},
        {"disc_pressure_max_mpa", number(e.disc_pressure_max_mpa)},
        {"disc_pressure_level", e.disc_pressure_level}};
+  // The comfort figures only where they were computed (a comfort term weighted): a job without them
+  // reads as it always did.
+  if (std::isfinite(e.head_aw_ms2) || std::isfinite(e.head_vdv_ms175)) {
+    j["head_aw_ms2"] = number(e.head_aw_ms2);
+    j["head_vdv_ms175"] = number(e.head_vdv_ms175);
+  }
 }
 
 void from_json(const json& j, Evaluation& e) {
   e = {number_from(j.at("angle_deg")), number_from(j.at("objective")), number_from(j.at("stht_peak")),
        number_from(j.at("disc_pressure_max_mpa")), j.value("disc_pressure_level", std::string())};
+  if (j.contains("head_aw_ms2")) e.head_aw_ms2 = number_from(j.at("head_aw_ms2"));
+  if (j.contains("head_vdv_ms175")) e.head_vdv_ms175 = number_from(j.at("head_vdv_ms175"));
 }
 
 json flat_bands_json(const std::vector<FlatBandDeg>& bands) {
@@ -72,6 +80,12 @@ void to_json(json& j, const JobResult& r) {
        {"nlopt_result", r.nlopt_result},
        {"message", r.message},
        {"elapsed_s", number(r.elapsed_s)}};
+  if (std::isfinite(r.head_aw_ms2) || std::isfinite(r.head_vdv_ms175)) {
+    j["head_aw_term"] = number(r.head_aw_term);
+    j["head_vdv_term"] = number(r.head_vdv_term);
+    j["head_aw_ms2"] = number(r.head_aw_ms2);
+    j["head_vdv_ms175"] = number(r.head_vdv_ms175);
+  }
 }
 
 void from_json(const json& j, JobResult& r) {
@@ -98,6 +112,13 @@ void from_json(const json& j, JobResult& r) {
   r.nlopt_result = j.at("nlopt_result").get<std::string>();
   if (j.contains("message")) r.message = j.at("message").get<std::string>();
   r.elapsed_s = number_from(j.at("elapsed_s"));
+  // Only in a result with comfort terms (to_json).
+  if (j.contains("head_aw_ms2")) {
+    r.head_aw_term = number_from(j.at("head_aw_term"));
+    r.head_vdv_term = number_from(j.at("head_vdv_term"));
+    r.head_aw_ms2 = number_from(j.at("head_aw_ms2"));
+    r.head_vdv_ms175 = number_from(j.at("head_vdv_ms175"));
+  }
 }
 
 json to_json(const JobResult& r) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "seatpan/app/vibration.hpp"
 #include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/lumped_models.hpp"
 
@@ -59,7 +60,15 @@ optimizer::Metrics ModelEvaluator::evaluate(const optimizer::DesignPoint& point)
   const double angle = point.angle_deg();
   ++solves_;
   const auto model = build_model(spec_, angle);
-  return to_metrics(spine::evaluate(model, evaluation_options(spec_.excitation)));
+  const auto r = spine::evaluate(model, evaluation_options(spec_.excitation));
+  auto m = to_metrics(r);
+  if (comfort_weighted(spec_)) {
+    if (!vibration_) vibration_ = comfort_excitation(spec_);
+    const auto c = assess_comfort(r, *vibration_);
+    m.head_aw_ms2 = c.head.a_w_ms2;
+    m.head_vdv_ms175 = c.head.vdv_ms175;
+  }
+  return m;
 }
 
 std::string ModelEvaluator::name() const {

@@ -130,9 +130,8 @@ Client::Client(dds_domainid_t domain, std::string client_id)
 std::string Client::publish(const app::JobSpec& spec, std::string request_id) {
   const std::uint64_t seq = ++seq_;
   if (request_id.empty()) request_id = random_uuid();
-  seatpan_DesignRequest r{};
-  fill_request(r, spec, client_id_, request_id, seq);
-  publish_raw(r);
+  const RequestSample r(spec, client_id_, request_id, seq);  // a psd/time excitation by value
+  publish_raw(r.sample());
   published_[request_id] = seq;
   return request_id;
 }

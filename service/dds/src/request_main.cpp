@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   // The job's options, from the schema's rows: the same flags, help and defaults as `seatpan optimize`.
   const app::JobOptions job_options(cli, spec,
                                     {app::Group::model, app::Group::range, app::Group::weights,
-                                     app::Group::excitation, app::Group::search});
+                                     app::Group::excitation, app::Group::vibration, app::Group::search});
   cli.add_option("--timeout", timeout_s, "seconds to wait for the result")->check(dds::kPositiveSeconds);
   cli.add_option("--match-timeout", match_timeout_s,
                  "seconds to find a service before giving up with exit code 8 (unless --wait)")

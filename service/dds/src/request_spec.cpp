@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "seatpan/app/schema.hpp"
+#include "seatpan/app/vibration.hpp"
 
 namespace seatpan::dds {
 
@@ -45,6 +46,68 @@ int count(std::uint32_t v, std::string_view key) {
   if (v > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))
     reject(key, fmt::format("{} is out of range", v));
   return static_cast<int>(v);
+}
+
+template <typename Seq>
+std::vector<double> doubles(const Seq& seq, std::string_view field) {
+  if (seq._length > seatpan_MAX_EXCITATION_POINTS || (seq._length > 0 && seq._buffer == nullptr))
+    reject(field, fmt::format("has {} entries, the limit is {}", seq._length, seatpan_MAX_EXCITATION_POINTS));
+  return std::vector<double>(seq._buffer, seq._buffer + seq._length);
+}
+
+// The comfort block of the request (see the IDL): the vibration by value and the comfort weights.
+void read_vibration(const seatpan_DesignRequest& r, app::JobSpec& s) {
+  s.weight_head_aw = r.weight_head_aw;
+  s.weight_head_vdv = r.weight_head_vdv;
+  const std::string kind = text(r.excitation, "excitation", true);
+  const std::string road_class = text(r.road_class, "road_class", true);
+  auto frequency = doubles(r.excitation_frequency_hz, "excitation_frequency_hz");
+  auto values = doubles(r.excitation_values, "excitation_values");
+  const auto only = [&](bool road, bool step, bool freq, bool vals) {
+    if (!road && (!road_class.empty() || r.road_speed_kmh != 0.0))
+      reject("road_class", fmt::format("road_class and road_speed_kmh are for excitation road, not '{}'", kind));
+    if (!step && r.time_step_s != 0.0)
+      reject("time_step_s", fmt::format("is for excitation time, not '{}'", kind));
+    if (!freq && !frequency.empty())
+      reject("excitation_frequency_hz", fmt::format("is for excitation psd, not '{}'", kind));
+    if (!vals && !values.empty())
+      reject("excitation_values", fmt::format("are for excitation psd or time, not '{}'", kind));
+  };
+  if (kind.empty() || kind == "sine") {  // empty: a client that predates the block
+    only(false, false, false, false);
+    s.vibration = {};
+  } else if (kind == "road") {
+    only(true, false, false, false);
+    // The form app::validate reads (class and speed checked there); {} prints the speed exactly.
+    s.vibration = {fmt::format("road:{}:{}", road_class, r.road_speed_kmh), {}, {}};
+  } else if (kind == "psd") {
+    only(false, false, true, true);
+    if (frequency.size() != values.size())
+      reject("excitation_values",
+             fmt::format("has {} entries for {} frequencies", values.size(), frequency.size()));
+    if (frequency.size() < 2) reject("excitation_frequency_hz", "a PSD needs at least 2 points");
+    s.vibration = {"psd", comfort::Psd{std::move(frequency), std::move(values)}, {}};
+  } else if (kind == "time") {
+    only(false, true, false, true);
+    s.vibration = {"time", {}, comfort::TimeHistory{r.time_step_s, std::move(values)}};
+  } else {
+    reject("excitation", fmt::format("'{}' is not one of sine, psd, time, road", kind));
+  }
+}
+
+// The scalar members of the comfort block; the sequences are RequestSample's.
+void write_vibration(seatpan_DesignRequest& out, const app::JobSpec& s) {
+  out.weight_head_aw = s.weight_head_aw;
+  out.weight_head_vdv = s.weight_head_vdv;
+  const std::string& form = s.vibration.form;
+  const std::string kind = form.substr(0, form.find(':'));
+  copy_bounded(out.excitation, kind, "excitation");
+  if (kind == "road") {
+    app::comfort_excitation(s);  // the class and speed checked, with the job's message
+    const auto second = form.find(':', 5);
+    copy_bounded(out.road_class, form.substr(5, second - 5), "road_class");
+    out.road_speed_kmh = std::stod(form.substr(second + 1));
+  }
 }
 
 }  // namespace
@@ -93,6 +156,7 @@ app::JobSpec spec_from_request(const seatpan_DesignRequest& r, const RequestPoli
   s.algorithm = text(r.algorithm, "algorithm");
   s.xtol_deg = r.xtol_deg;
   s.maxeval = count(r.maxeval, "maxeval");
+  read_vibration(r, s);
   try {
     app::validate(s);
   } catch (const std::invalid_argument& e) {
@@ -130,6 +194,50 @@ void fill_request(seatpan_DesignRequest& out, const app::JobSpec& s, std::string
   out.maxeval = static_cast<std::uint32_t>(s.maxeval);
   // The IDL has no disc field yet: refuse rather than silently answer for the lumbar discs.
   if (s.disc != "lumbar") reject("disc", "the DDS request carries only the default 'lumbar' so far");
+  try {
+    write_vibration(out, s);
+  } catch (const std::invalid_argument& e) {
+    throw InvalidRequest(e.what());
+  }
+  const std::string kind(out.excitation);
+  if (kind == "psd" || kind == "time")
+    reject("excitation", fmt::format("'{}' carries values: send it as a RequestSample", kind));
+}
+
+RequestSample::RequestSample(const app::JobSpec& s, std::string_view client_id, std::string_view request_id,
+                             std::uint64_t seq) {
+  app::JobSpec scalars = s;
+  scalars.vibration = {};  // fill_request writes everything but the values
+  fill_request(r_, scalars, client_id, request_id, seq);
+  app::Vibration v;
+  try {
+    v = app::with_values(s);
+  } catch (const std::invalid_argument& e) {
+    throw InvalidRequest(e.what());
+  }
+  const std::string kind = s.vibration.form.substr(0, s.vibration.form.find(':'));
+  if (kind == "psd" && v.psd) {
+    frequency_ = v.psd->frequency_hz;
+    values_ = v.psd->density;
+  } else if (kind == "time" && v.history) {
+    r_.time_step_s = v.history->dt_s;
+    values_ = v.history->acceleration_ms2;
+  } else {
+    write_vibration(r_, s);
+    return;
+  }
+  copy_bounded(r_.excitation, kind, "excitation");
+  for (const auto* x : {&frequency_, &values_})
+    if (x->size() > seatpan_MAX_EXCITATION_POINTS)
+      reject("excitation", fmt::format("{} has {} points, a request carries at most {}", s.vibration.form,
+                                       x->size(), seatpan_MAX_EXCITATION_POINTS));
+  const auto point_to = [](auto& seq, std::vector<double>& v) {
+    seq._maximum = seq._length = static_cast<std::uint32_t>(v.size());
+    seq._buffer = v.empty() ? nullptr : v.data();
+    seq._release = false;
+  };
+  point_to(r_.excitation_frequency_hz, frequency_);
+  point_to(r_.excitation_values, values_);
 }
 
 std::string content_key(const app::JobSpec& s) {
@@ -149,6 +257,12 @@ std::string content_key(const app::JobSpec& s) {
          (fe && s.calibration != app::Calibration::none
               ? ";calibration=" + std::string(app::name(s.calibration))
               : "") +
+         // The comfort block, likewise only when not the default (a request without it is today's): the
+         // comfort weights, and the vibration by value (a file's contents, never its path).
+         (s.weight_head_aw != 0.0 || s.weight_head_vdv != 0.0
+              ? fmt::format(";comfort={:a},{:a}", s.weight_head_aw, s.weight_head_vdv)
+              : "") +
+         (s.vibration.form != "sine" ? ";excitation=" + app::vibration_key(s) : "") +
          // Answers stored by an older revision of the numbers are not reused (app::kResultsRevision).
          fmt::format(";r{}", app::kResultsRevision);
 }

@@ -2,6 +2,7 @@
 // The optimizer's only view of the model: "evaluate a design point -> metrics". It knows nothing of
 // meshes, elements or DDS; the spine model, the lumped reference models or an analytic test function
 // all plug in behind this interface.
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct Metrics {
   std::vector<DiscMetric> discs;        // every disc the model has, in the model's order
   std::vector<double> frequencies_hz;   // first modal frequencies
   std::vector<double> stht_frequency_hz, stht, stht_phase_deg;  // the STHT curve
+  // ISO 2631-1 Wk-weighted figures at the head under the job's excitation (computed by the model's side
+  // only when a comfort term is weighted; NaN = not computed / not provided).
+  double head_aw_ms2 = std::numeric_limits<double>::quiet_NaN();     // frequency-weighted RMS a_w
+  double head_vdv_ms175 = std::numeric_limits<double>::quiet_NaN();  // vibration dose value
   std::map<std::string, double> extra;  // further scalar metrics by name (e.g. "iso2631_aw")
 };
 

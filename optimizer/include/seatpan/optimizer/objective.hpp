@@ -1,12 +1,17 @@
 #pragma once
 // The seat-comfort objective J(x) = Σ_k w_k · m_k(x) / r_k, with FIXED references r_k (references.hpp).
 //
-// Two standard terms:
+// Four standard terms:
 //   "stht"      m = Metrics::stht_peak, the peak seat-to-head transmissibility over the band;
 //               r = kSthtReference = 1.0 (rigid transmission).
 //   "pressure"  m = the worst nucleus pressure over the selected discs (disc_selection.hpp; default the
 //               lumbar discs L1-L2 ... L5-S1); r = kDiscPressureReferenceMpa = 0.46 MPa (Wilke 1999,
 //               L4-L5 sitting relaxed without a backrest).
+//   "head_aw"   m = Metrics::head_aw_ms2, the ISO 2631-1 Wk-weighted RMS at the head under the job's
+//               excitation; r = kHeadAwReferenceMs2 = 0.315 m/s² (Annex C "not uncomfortable" boundary).
+//   "head_vdv"  m = Metrics::head_vdv_ms175, its vibration dose value; r = kHeadVdvReferenceMs175 =
+//               8.5 m/s^1.75 (Annex B health guidance caution zone, lower boundary).
+// The comfort terms' weights default to 0: such a term contributes nothing and J is what it is without it.
 // Further terms (e.g. Metrics::extra["iso2631_aw"]) are added with add_term(), each with its own stated
 // reference. Because no reference depends on the design, J at a design is the same whatever the search
 // range, the start of a sweep or the other points evaluated; a weight is "the importance of one reference
@@ -42,6 +47,8 @@ struct Term {
 struct Weights {
   double stht = 1.0;
   double pressure = 1.0;
+  double head_aw = 0.0;
+  double head_vdv = 0.0;
 };
 
 struct TermValue {
@@ -53,8 +60,8 @@ struct TermValue {
   bool used = false;            // weight > 0 and the model provides the metric
 };
 
-// The two terms every Objective has, first and in this order (further terms follow them).
-enum class StandardTerm { stht, pressure };
+// The terms every Objective has, first and in this order (further terms follow them).
+enum class StandardTerm { stht, pressure, head_aw, head_vdv };
 
 struct ObjectiveValue {
   double value = 0.0;  // J
@@ -65,7 +72,7 @@ struct ObjectiveValue {
 
 class Objective {
  public:
-  // The standard objective: "stht" and "pressure" terms. Weights must be finite, ≥ 0, not both zero;
+  // The standard objective: the four standard terms. Weights must be finite, ≥ 0, not all zero;
   // references finite and > 0.
   explicit Objective(Weights weights, DiscSelection discs = DiscSelection{}, References references = {});
 

@@ -17,9 +17,26 @@ inline constexpr double kSthtReference = 1.0;
 // P/P_ref = 1 is then "as loaded as relaxed unsupported sitting", the posture a seat is meant to improve.
 inline constexpr double kDiscPressureReferenceMpa = 0.46;
 
+// Head a_w reference: 0.315 m/s², the upper end of "not uncomfortable" on the ISO 2631-1:1997 Annex C
+// scale (C.2.3: the likely reactions to the frequency-weighted vibration total value in public transport).
+// It is the one boundary of the scale that is not overlapped by its neighbour (every range above 0.315
+// overlaps the next), so A/A_ref = 1 reads "the comfort limit of the standard's own scale", whatever the
+// road or body. The scale is stated for the seat surface; the head term reads the same number for the
+// acceleration the occupant's head (vision, vestibular system) feels.
+inline constexpr double kHeadAwReferenceMs2 = 0.315;
+
+// Head VDV reference: 8.5 m/s^1.75, the lower boundary of the health guidance caution zone in VDV of
+// ISO 2631-1:1997 Annex B (B.3.1, Figure B.1; the upper one is 17 m/s^1.75). Annex C gives no comfort
+// thresholds in VDV, so this is the standard's only fixed VDV value; V/V_ref = 1 reads "the dose at which
+// the standard starts to caution about health" (for the excitation's duration, 60 s for a PSD or a sine
+// and the record's own length for a time history: VDV grows as T^¼).
+inline constexpr double kHeadVdvReferenceMs175 = 8.5;
+
 struct References {
   double stht = kSthtReference;
   double disc_pressure_mpa = kDiscPressureReferenceMpa;
+  double head_aw_ms2 = kHeadAwReferenceMs2;
+  double head_vdv_ms175 = kHeadVdvReferenceMs175;
 };
 
 }  // namespace seatpan::optimizer

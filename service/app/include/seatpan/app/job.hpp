@@ -3,12 +3,14 @@
 // the service returns can be reproduced by one local command. Knows models only by name; knows no DDS.
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "seatpan/app/choices.hpp"
+#include "seatpan/comfort/signals.hpp"
 
 namespace seatpan::app {
 
@@ -26,6 +28,19 @@ struct Excitation {
   int points = 200;
 };
 
+// The vibration the ISO 2631-1 comfort figures are for (`seatpan comfort`, the objective's comfort terms):
+// the schema row "excitation". The FE frequency response is the same for every vibration (the model is
+// linear); only the comfort figures depend on it.
+struct Vibration {
+  // sine (Excitation's rms_g over fmin_hz..fmax_hz, swept) | psd:FILE | time:FILE | road:CLASS:KMH; and
+  // "psd" | "time" when the values are carried below (a DDS request: a path means nothing to a service).
+  std::string form = "sine";
+  // The values by value (vibration.hpp: with_values reads a form's file into them); unset for a file
+  // not read yet, and for sine and road.
+  std::optional<comfort::Psd> psd;
+  std::optional<comfort::TimeHistory> history;
+};
+
 // Every field's names, unit, limits and the reason for them are in schema.hpp (one row per field); the
 // defaults here are the paper's case and the table's "default" column.
 struct JobSpec {
@@ -41,17 +56,25 @@ struct JobSpec {
   double angle_deg = 0.0;  // the one angle of modes, stht, pressure and export (not part of a search)
   double angle_min_deg = 0.0, angle_max_deg = 40.0;
   double weight_stht = 1.0, weight_pressure = 1.0;
+  // The ISO 2631-1 comfort terms (head a_w, head VDV under `vibration`); 0 = not in J (the default: J and
+  // every result are then what they are without the comfort terms).
+  double weight_head_aw = 0.0, weight_head_vdv = 0.0;
   // The discs of the pressure term: lumbar (L1-L2 ... L5-S1) | all | a region | a level such as L4-L5.
   std::string disc = "lumbar";
   Excitation excitation;
+  Vibration vibration;
   std::string algorithm = "default";  // default = GN_DIRECT_L+LN_BOBYQA; or optimizer::parse_strategy's names
   double xtol_deg = 0.1;
   int maxeval = 25;
 };
 
+inline constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
+
 struct Evaluation {
   double angle_deg, objective, stht_peak, disc_pressure_max_mpa;
   std::string disc_pressure_level;  // the worst of the selected discs ("" for a lumped model)
+  // ISO 2631-1 figures at the head; NaN when no comfort term is weighted (then they are not computed).
+  double head_aw_ms2 = kNotComputed, head_vdv_ms175 = kNotComputed;
 };
 
 // A flat band of the answer: the angles whose J is within `label` of the minimum (optimizer/band.hpp).
@@ -69,6 +92,8 @@ struct JobResult {
   double optimal_angle_deg = 0.0;
   double objective = 0.0;
   double stht_term = 0.0, pressure_term = 0.0;  // w_s S/S_ref and w_p P/P_ref (fixed references)
+  double head_aw_term = 0.0, head_vdv_term = 0.0;  // the comfort terms' contributions (0 when unweighted)
+  double head_aw_ms2 = kNotComputed, head_vdv_ms175 = kNotComputed;  // at the optimum, when weighted
   double stht_peak = 0.0, stht_peak_frequency_hz = 0.0;
   double disc_pressure_max_mpa = 0.0;  // the worst of the selected discs
   std::string disc_pressure_level;     // which one

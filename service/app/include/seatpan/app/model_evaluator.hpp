@@ -2,8 +2,10 @@
 // Adapts a named model (the FE spine at a mesh level and occupant, or a lumped reference model) to the
 // optimizer's Evaluator interface: angle in, metrics out. The only place where the job layer meets the model.
 #include <memory>
+#include <optional>
 
 #include "seatpan/app/job.hpp"
+#include "seatpan/comfort/excitation.hpp"
 #include "seatpan/optimizer/evaluator.hpp"
 #include "seatpan/spine/evaluation.hpp"
 #include "seatpan/spine/spine_model.hpp"
@@ -16,6 +18,9 @@ spine::SpineModel build_model(const JobSpec& spec);
 spine::EvaluationOptions evaluation_options(const Excitation& e);
 optimizer::Metrics to_metrics(const spine::EvaluationResult& r);
 
+// The metrics carry the head's ISO 2631-1 a_w and VDV under the job's vibration only when a comfort term
+// is weighted (comfort_weighted): otherwise they stay NaN and no comfort figure is computed, so that a
+// job without comfort terms costs and gives exactly what it did before they existed.
 class ModelEvaluator final : public optimizer::Evaluator {
  public:
   explicit ModelEvaluator(JobSpec spec);
@@ -26,6 +31,7 @@ class ModelEvaluator final : public optimizer::Evaluator {
  private:
   JobSpec spec_;
   int solves_ = 0;
+  std::optional<comfort::Excitation> vibration_;  // built at the first evaluation that needs it
 };
 
 }  // namespace seatpan::app

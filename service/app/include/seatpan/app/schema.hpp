@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "seatpan/app/job.hpp"
+#include "seatpan/app/vibration.hpp"
 
 namespace seatpan::app {
 
@@ -25,6 +26,7 @@ enum class Group {
   range,       // the angle range of a search
   weights,     // the objective's weights
   excitation,  // the vertical sine: amplitude, band, points
+  vibration,   // the vibration of the ISO 2631-1 comfort figures (comfort, and the comfort terms of a search)
   search,      // algorithm, tolerance, budget
 };
 
@@ -169,6 +171,26 @@ inline const auto kFields = std::tuple{
                   .help = "weight of the normalised maximum disc pressure",
                   .reason = "as weight_stht",
                   .at = [](JobSpec& s) -> double& { return s.weight_pressure; }},
+    Field<double>{.key = "weight_head_aw",
+                  .json = "/weight_head_aw",
+                  .flags = "--weight-head-aw",
+                  .group = Group::weights,
+                  .min = 0.0,
+                  .max = 1e6,
+                  .help = "weight of the head's ISO 2631-1 a_w over 0.315 m/s^2 (under --excitation)",
+                  .reason = "the comfort term w_a A/0.315 m/s^2 (Annex C: not uncomfortable below 0.315); 0 = "
+                            "not in J; limits as weight_stht",
+                  .at = [](JobSpec& s) -> double& { return s.weight_head_aw; }},
+    Field<double>{.key = "weight_head_vdv",
+                  .json = "/weight_head_vdv",
+                  .flags = "--weight-head-vdv",
+                  .group = Group::weights,
+                  .min = 0.0,
+                  .max = 1e6,
+                  .help = "weight of the head's VDV over 8.5 m/s^1.75 (under --excitation)",
+                  .reason = "the comfort term w_v V/8.5 m/s^1.75 (Annex B: the caution zone's lower bound); 0 "
+                            "= not in J; limits as weight_stht",
+                  .at = [](JobSpec& s) -> double& { return s.weight_head_vdv; }},
     Field<std::string>{.key = "disc",
                        .json = "/disc",
                        .flags = "--disc",
@@ -222,6 +244,16 @@ inline const auto kFields = std::tuple{
                          "the band and 64 of the peak search, and a DDS result carries at most 2000 "
                          "(IDL MAX_POINTS; up to 565 more measured at fmax_hz = 100)",
                .at = [](JobSpec& s) -> int& { return s.excitation.points; }},
+    Field<std::string>{.key = "excitation",
+                       .json = "/excitation/input",
+                       .flags = "--excitation",
+                       .group = Group::vibration,
+                       .help = "vibration of the comfort figures: sine (the sweep above) | psd:FILE.csv | "
+                               "time:FILE.csv | road:CLASS:KMH (ISO 8608 A-E, e.g. road:C:60)",
+                       .reason = "the inputs of docs/comfort.md; a file must read cleanly (FILE:LINE errors) "
+                                 "and overlap the band; a road's speed within the quarter car's (0, 300] km/h",
+                       .choices = "sine, psd:FILE.csv, time:FILE.csv, road:A..E:KMH",
+                       .at = [](JobSpec& s) -> std::string& { return s.vibration.form; }},
     Field<std::string>{.key = "algorithm",
                        .json = "/algorithm",
                        .flags = "--algorithm",
@@ -275,7 +307,7 @@ void for_each_field(F&& f) {
 
 // Throws std::invalid_argument "invalid field 'KEY' (where): why (got VALUE)" for the first field that
 // breaks its row's limits or a rule between fields (both body fields or neither, BMI, range and band
-// ordered, weights not both zero, fe-only options at their defaults for a lumped model, a known
+// ordered, weights not all zero, a usable excitation (its file read), fe-only options at their defaults for a lumped model, a known
 // algorithm). The one validator of a job: the CLI, the job file and the service all call it.
 void validate(const JobSpec& spec);
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "seatpan.h"
 #include "seatpan/app/job.hpp"
@@ -30,10 +31,28 @@ void check_ids(const seatpan_DesignRequest& r);
 // Validates every field and returns the job; throws InvalidRequest("invalid field 'NAME': why").
 app::JobSpec spec_from_request(const seatpan_DesignRequest& r, const RequestPolicy& policy);
 
-// Fills a wire request from a job (used by the client). Throws InvalidRequest if a string exceeds its
-// bound, so that the client fails with a clear message instead of dds_write failing.
+// Fills a wire request from a job. Throws InvalidRequest if a string exceeds its bound, so that the
+// client fails with a clear message instead of dds_write failing, and for a psd/time excitation, whose
+// values need the storage of a RequestSample.
 void fill_request(seatpan_DesignRequest& out, const app::JobSpec& spec, std::string_view client_id,
                   std::string_view request_id, std::uint64_t seq);
+
+// A request with its excitation's values (the client's way to write one): the psd/time file is read
+// (app::with_values) and the sequences point into arrays this object owns (_release = false, so Cyclone
+// never frees them). Throws InvalidRequest as fill_request, and for a file that does not read or holds
+// more than MAX_EXCITATION_POINTS values.
+class RequestSample {
+ public:
+  RequestSample(const app::JobSpec& spec, std::string_view client_id, std::string_view request_id,
+                std::uint64_t seq);
+  RequestSample(const RequestSample&) = delete;
+  RequestSample& operator=(const RequestSample&) = delete;
+  const seatpan_DesignRequest& sample() const { return r_; }
+
+ private:
+  seatpan_DesignRequest r_{};
+  std::vector<double> frequency_, values_;
+};
 
 // A canonical text of everything that determines a job's result: identical contents under a new
 // request id may reuse the stored result (content dedup).
