@@ -43,7 +43,8 @@ Objective::Objective(Weights weights, DiscSelection discs, References references
               return worst ? worst->max_mpa : kNaN;
             },
             references.disc_pressure_mpa});
-  add_term({"head_aw", weights.head_aw, [](const Metrics& m) { return m.head_aw_ms2; }, references.head_aw_ms2});
+  add_term(
+      {"head_aw", weights.head_aw, [](const Metrics& m) { return m.head_aw_ms2; }, references.head_aw_ms2});
   add_term({"head_vdv", weights.head_vdv, [](const Metrics& m) { return m.head_vdv_ms175; },
             references.head_vdv_ms175});
   if (weights.stht == 0.0 && weights.pressure == 0.0 && weights.head_aw == 0.0 && weights.head_vdv == 0.0)

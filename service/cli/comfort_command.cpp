@@ -37,11 +37,13 @@ void print_point(const char* name, const comfort::PointMetrics& p) {
 
 void register_comfort(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "comfort", "ISO 2631-1 comfort of one design: a_w at seat and head, crest factor, MTVV, VDV, SEAT, label");
+      "comfort",
+      "ISO 2631-1 comfort of one design: a_w at seat and head, crest factor, MTVV, VDV, SEAT, label");
   const auto c = add_job_options(
       *cmd, {app::Group::model, app::Group::angle, app::Group::excitation, app::Group::vibration});
   auto csv = std::make_shared<bool>(false);
-  cmd->add_flag("--csv", *csv, "print one CSV row of the headline figures (with its header)")->excludes("--json");
+  cmd->add_flag("--csv", *csv, "print one CSV row of the headline figures (with its header)")
+      ->excludes("--json");
   cmd->callback([c, csv] {
     const auto& spec = c->spec;
     app::validate(spec);  // the excitation's file is read and refused here (FILE:LINE), exit code 2
@@ -78,8 +80,8 @@ void register_comfort(CLI::App& app) {
                  csv_field(spec.vibration.form), csv_number(m.seat.a_w_ms2), csv_number(m.head.a_w_ms2),
                  csv_number(m.head.crest_factor), csv_number(m.head.mtvv_ms2), csv_number(m.head.vdv_ms175),
                  csv_number(m.seat_percent), csv_field(m.comfort_label), csv_number(m.floor.a_w_ms2),
-                 csv_field(m.comfort_label_head), csv_number(r.stht_peak), csv_number(r.stht_peak_frequency_hz),
-                 csv_number(disc_mpa), disc_level);
+                 csv_field(m.comfort_label_head), csv_number(r.stht_peak),
+                 csv_number(r.stht_peak_frequency_hz), csv_number(disc_mpa), disc_level);
       return;
     }
     fmt::print("{} at {:.1f} deg under {}\n", model.description, spec.angle_deg, m.excitation);
@@ -90,8 +92,7 @@ void register_comfort(CLI::App& app) {
       fmt::print("; disc pressure not modelled by {}\n", app::name(spec.model));
     fmt::print("ISO 2631-1 (Wk, vertical) over {:g}-{:g} Hz, {:g} s{}\n", m.band_min_hz, m.band_max_hz,
                m.duration_s,
-               spec.vibration.form.starts_with("time") ? " (the record)"
-                                                       : fmt::format(" (seed {})", m.seed));
+               spec.vibration.form.starts_with("time") ? " (the record)" : fmt::format(" (seed {})", m.seed));
     fmt::print("{:>6} {:>12} {:>10} {:>7} {:>10} {:>14}  {}\n", "point", "a_w [m/s2]", "peak", "crest",
                "MTVV", "VDV [m/s1.75]", "basic method enough");
     print_point("floor", m.floor);

@@ -39,8 +39,9 @@ void register_optimize(CLI::App& app) {
     fmt::print("objective J = {:.5f} = {:.5f} (STHT) + {:.5f} (disc pressure)", r.objective, r.stht_term,
                r.pressure_term);
     if (app::comfort_weighted(s))
-      fmt::print(" + {:.5f} (head a_w) + {:.5f} (head VDV)\nunder {}: head a_w {:.4f} m/s^2, VDV {:.4f} m/s^1.75",
-                 r.head_aw_term, r.head_vdv_term, s.vibration.form, r.head_aw_ms2, r.head_vdv_ms175);
+      fmt::print(
+          " + {:.5f} (head a_w) + {:.5f} (head VDV)\nunder {}: head a_w {:.4f} m/s^2, VDV {:.4f} m/s^1.75",
+          r.head_aw_term, r.head_vdv_term, s.vibration.form, r.head_aw_ms2, r.head_vdv_ms175);
     fmt::print("\n");
     fmt::print("STHT peak {:.4f} at {:.3f} Hz; max disc pressure ({}) {:.4f} MPa at {}\n", r.stht_peak,
                r.stht_peak_frequency_hz, r.disc_selection, r.disc_pressure_max_mpa, r.disc_pressure_level);

@@ -17,8 +17,8 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 void register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "evaluate a grid of seat-pan angles (STHT peak, disc pressure, J)");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::weights, app::Group::excitation,
-                                         app::Group::vibration});
+  const auto c = add_job_options(
+      *cmd, {app::Group::model, app::Group::weights, app::Group::excitation, app::Group::vibration});
   struct Grid {
     double from_deg = 0.0, to_deg = 0.0, step_deg = 0.0;
   };
@@ -30,10 +30,11 @@ void register_sweep(CLI::App& app) {
     auto spec = c->spec;
     spec.angle_min_deg = grid->from_deg;
     spec.angle_max_deg = grid->to_deg;
-    const auto r = app::run_sweep(spec, grid->step_deg, [meter = app::ProgressMeter()](const app::Progress& p) {
-      progress_line(meter.line(
-          {p.evaluations, p.max_evaluations, false, "angles", p.best_angle_deg, p.best_objective, "sweep"}));
-    });
+    const auto r =
+        app::run_sweep(spec, grid->step_deg, [meter = app::ProgressMeter()](const app::Progress& p) {
+          progress_line(meter.line({p.evaluations, p.max_evaluations, false, "angles", p.best_angle_deg,
+                                    p.best_objective, "sweep"}));
+        });
     progress_done();
     if (c->json) {
       nlohmann::json rows = nlohmann::json::array();

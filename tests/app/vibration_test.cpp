@@ -52,8 +52,9 @@ TEST(JobSchemaVibration, TheFormsAreAccepted) {
   std::string history = "time [s], acceleration [m/s^2]\n";
   for (int i = 0; i < 2000; ++i) history += std::to_string(i * 1e-3) + ", 0.1\n";
   const TempFile time("steady.csv", history);
-  for (const std::string& form : std::vector<std::string>{"sine", "road:A:30", "road:c:60", "road:E:300", "road:B:5",
-                                 "psd:" + psd.str(), "time:" + time.str()})
+  for (const std::string& form :
+       std::vector<std::string>{"sine", "road:A:30", "road:c:60", "road:E:300", "road:B:5",
+                                "psd:" + psd.str(), "time:" + time.str()})
     EXPECT_EQ(rejection(with(form)), "") << form;
   EXPECT_EQ(app::where("excitation"), "excitation.input, --excitation");
 }
@@ -148,8 +149,8 @@ TEST(JobSchemaVibration, TheKeyIsOfTheValuesNotOfThePath) {
   const TempFile a("a.csv", kFlatPsd), b("b.csv", kFlatPsd);
   const TempFile other("c.csv", "frequency [Hz], psd [(m/s^2)^2/Hz]\n0.5, 0.01\n20, 0.0100000001\n");
   const std::string ka = app::vibration_key(with("psd:" + a.str()));
-  EXPECT_EQ(ka, app::vibration_key(with("psd:" + b.str())));       // the same contents elsewhere
-  EXPECT_NE(ka, app::vibration_key(with("psd:" + other.str())));   // one value differs
+  EXPECT_EQ(ka, app::vibration_key(with("psd:" + b.str())));      // the same contents elsewhere
+  EXPECT_NE(ka, app::vibration_key(with("psd:" + other.str())));  // one value differs
   JobSpec carried = with("psd");
   carried.vibration.psd = seatpan::comfort::Psd{{0.5, 20.0}, {0.01, 0.01}};
   EXPECT_EQ(ka, app::vibration_key(carried));  // what a DDS request carries by value

@@ -7,9 +7,9 @@
 
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "seatpan/app/schema.hpp"
 #include "seatpan/dds/request_spec.hpp"
@@ -62,11 +62,11 @@ TEST(RequestComfort, ARequestWithoutTheBlockIsTodaysJobAndKey) {
   EXPECT_EQ(s.weight_head_aw, 0.0);
   EXPECT_EQ(s.weight_head_vdv, 0.0);
   const app::JobSpec d = lumped();
-  const std::string today = fmt::format(
-      "v1;lumped7;-;m50;{:a};{:a};{:a};{:a};{:a};{:a};{:a};{:a};{:a};{};{:a};default;{};r{}", 0.0, 0.0,
-      d.angle_min_deg, d.angle_max_deg, d.weight_stht, d.weight_pressure, d.excitation.rms_g,
-      d.excitation.fmin_hz, d.excitation.fmax_hz, d.excitation.points, d.xtol_deg, d.maxeval,
-      app::kResultsRevision);
+  const std::string today =
+      fmt::format("v1;lumped7;-;m50;{:a};{:a};{:a};{:a};{:a};{:a};{:a};{:a};{:a};{};{:a};default;{};r{}", 0.0,
+                  0.0, d.angle_min_deg, d.angle_max_deg, d.weight_stht, d.weight_pressure, d.excitation.rms_g,
+                  d.excitation.fmin_hz, d.excitation.fmax_hz, d.excitation.points, d.xtol_deg, d.maxeval,
+                  app::kResultsRevision);
   EXPECT_EQ(seatpan::dds::content_key(s), today);
 }
 
@@ -166,7 +166,9 @@ TEST(RequestComfort, MalformedMembersAreRefusedByName) {
       {"road class on a sine", "road_class", [](auto& r) { std::strcpy(r.excitation, "sine"); }},
       {"time step on a road", "time_step_s", [](auto& r) { r.time_step_s = 0.001; }},
       {"values on a road", "excitation_values",
-       [&](auto& r) { r.excitation_values = {1, 1, one, false}; }},
+       [&](auto& r) {
+         r.excitation_values = {1, 1, one, false};
+       }},
       {"psd with too few points", "excitation_frequency_hz",
        [&](auto& r) {
          std::strcpy(r.excitation, "psd"), r.road_class[0] = '\0', r.road_speed_kmh = 0;

@@ -41,10 +41,11 @@ optimizer::Objective objective_of(const JobSpec& spec) {
 // A vibration other than the sine enters only the comfort terms: say so when none is weighted.
 std::vector<std::string> vibration_warnings(const JobSpec& spec) {
   if (spec.vibration.form == "sine" || comfort_weighted(spec)) return {};
-  return {fmt::format("excitation '{}' enters only the comfort terms, and weight_head_aw and "
-                      "weight_head_vdv are 0: J is of the STHT and disc pressure alone (--weight-head-aw, "
-                      "--weight-head-vdv)",
-                      spec.vibration.form)};
+  return {
+      fmt::format("excitation '{}' enters only the comfort terms, and weight_head_aw and "
+                  "weight_head_vdv are 0: J is of the STHT and disc pressure alone (--weight-head-aw, "
+                  "--weight-head-vdv)",
+                  spec.vibration.form)};
 }
 
 optimizer::ProgressFn progress_of(const ProgressFn& progress) {

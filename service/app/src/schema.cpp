@@ -75,7 +75,8 @@ void check_relations(const JobSpec& s) {
   if (!(s.angle_min_deg < s.angle_max_deg))
     reject("angle_max_deg", fmt::format("must be above angle_min_deg ({:g} deg)", s.angle_min_deg));
   if (s.weight_stht == 0.0 && s.weight_pressure == 0.0 && s.weight_head_aw == 0.0 && s.weight_head_vdv == 0.0)
-    reject("weight_stht", "weight_stht, weight_pressure, weight_head_aw and weight_head_vdv must not all be zero");
+    reject("weight_stht",
+           "weight_stht, weight_pressure, weight_head_aw and weight_head_vdv must not all be zero");
   if (!(s.excitation.fmin_hz < s.excitation.fmax_hz))
     reject("fmax_hz", fmt::format("must be above fmin_hz ({:g} Hz)", s.excitation.fmin_hz));
   comfort_excitation(s);  // refuses an unknown form, a bad file, an unknown road class or speed

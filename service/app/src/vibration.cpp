@@ -110,12 +110,14 @@ std::string digest(const std::vector<double>& a, const std::vector<double>& b) {
 void check_band(const comfort::Psd& p, const JobSpec& spec, const std::string& what) {
   const double lo = std::max(spec.excitation.fmin_hz, 0.5), hi = std::min(spec.excitation.fmax_hz, 80.0);
   if (!(p.fmax_hz() > lo && p.fmin_hz() < hi))
-    reject(fmt::format("{}'s {:.4g}-{:.4g} Hz has no frequency in the band {:g}-{:g} Hz of the comfort "
-                       "figures (ISO 2631-1's 0.5-80 Hz within fmin_hz..fmax_hz)",
-                       what, p.fmin_hz(), p.fmax_hz(), lo, hi));
+    reject(
+        fmt::format("{}'s {:.4g}-{:.4g} Hz has no frequency in the band {:g}-{:g} Hz of the comfort "
+                    "figures (ISO 2631-1's 0.5-80 Hz within fmin_hz..fmax_hz)",
+                    what, p.fmin_hz(), p.fmax_hz(), lo, hi));
 }
 
-comfort::Excitation road_excitation_of(const JobSpec& spec, const std::string& form, const std::string& rest) {
+comfort::Excitation road_excitation_of(const JobSpec& spec, const std::string& form,
+                                       const std::string& rest) {
   const RoadCase r = parse_road(form, rest);
   auto e = comfort::road_excitation(r.road, r.speed_kmh);  // the quarter car's data file: runtime_error
   check_band(std::get<comfort::Psd>(e.input), spec, "the road");
@@ -158,9 +160,10 @@ comfort::Excitation comfort_excitation(const JobSpec& spec) {
       const Vibration v = with_values(spec);
       check_history(*v.history, form);
       if (!(0.5 * v.history->sample_rate_hz() > lo))
-        reject(fmt::format("the time history's Nyquist frequency {:g} Hz is below the band {:g}-{:g} Hz of "
-                           "the comfort figures",
-                           0.5 * v.history->sample_rate_hz(), lo, hi));
+        reject(
+            fmt::format("the time history's Nyquist frequency {:g} Hz is below the band {:g}-{:g} Hz of "
+                        "the comfort figures",
+                        0.5 * v.history->sample_rate_hz(), lo, hi));
       return comfort::time_history_excitation(*v.history, form);
     }
   } catch (const std::invalid_argument& e) {

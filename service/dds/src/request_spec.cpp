@@ -65,7 +65,8 @@ void read_vibration(const seatpan_DesignRequest& r, app::JobSpec& s) {
   auto values = doubles(r.excitation_values, "excitation_values");
   const auto only = [&](bool road, bool step, bool freq, bool vals) {
     if (!road && (!road_class.empty() || r.road_speed_kmh != 0.0))
-      reject("road_class", fmt::format("road_class and road_speed_kmh are for excitation road, not '{}'", kind));
+      reject("road_class",
+             fmt::format("road_class and road_speed_kmh are for excitation road, not '{}'", kind));
     if (!step && r.time_step_s != 0.0)
       reject("time_step_s", fmt::format("is for excitation time, not '{}'", kind));
     if (!freq && !frequency.empty())

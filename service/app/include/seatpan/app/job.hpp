@@ -91,7 +91,7 @@ inline constexpr double kWideBandDeg = 5.0;
 struct JobResult {
   double optimal_angle_deg = 0.0;
   double objective = 0.0;
-  double stht_term = 0.0, pressure_term = 0.0;  // w_s S/S_ref and w_p P/P_ref (fixed references)
+  double stht_term = 0.0, pressure_term = 0.0;     // w_s S/S_ref and w_p P/P_ref (fixed references)
   double head_aw_term = 0.0, head_vdv_term = 0.0;  // the comfort terms' contributions (0 when unweighted)
   double head_aw_ms2 = kNotComputed, head_vdv_ms175 = kNotComputed;  // at the optimum, when weighted
   double stht_peak = 0.0, stht_peak_frequency_hz = 0.0;
@@ -131,10 +131,10 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress = {},
 // A grid of angles over the spec's range (angle_min_deg, angle_min_deg + step_deg, ..., angle_max_deg) with
 // the spec's weights: `seatpan sweep`, the report's angle study and the optimiser's reference.
 struct SweepResult {
-  std::vector<Evaluation> rows;  // grid order; NaN = not modelled (a lumped model's disc pressure)
-  std::size_t best = 0;          // the optimum by the plateau rule (the lowest angle of a flat J)
+  std::vector<Evaluation> rows;         // grid order; NaN = not modelled (a lumped model's disc pressure)
+  std::size_t best = 0;                 // the optimum by the plateau rule (the lowest angle of a flat J)
   std::vector<FlatBandDeg> flat_bands;  // 0.5 % then 2 %, edges known to one grid step
-  std::vector<std::string> warnings;  // e.g. a term dropped because the model lacks its metric
+  std::vector<std::string> warnings;    // e.g. a term dropped because the model lacks its metric
   int evaluation_count = 0;
   double elapsed_s = 0.0;
 };

@@ -159,8 +159,9 @@ inline const auto kFields = std::tuple{
                   .min = 0.0,
                   .max = 1e6,
                   .help = "weight of the normalised peak STHT",
-                  .reason = "J = w_s S/S_ref + w_p P/P_ref: only the ratio matters; not both zero; 1e6 is "
-                            "far past any useful ratio and keeps J finite",
+                  .reason =
+                      "J = w_s S/S_ref + w_p P/P_ref (+ the comfort terms): only the ratios matter; not "
+                      "all zero; 1e6 is far past any useful ratio and keeps J finite",
                   .at = [](JobSpec& s) -> double& { return s.weight_stht; }},
     Field<double>{.key = "weight_pressure",
                   .json = "/weights/1",
@@ -178,8 +179,9 @@ inline const auto kFields = std::tuple{
                   .min = 0.0,
                   .max = 1e6,
                   .help = "weight of the head's ISO 2631-1 a_w over 0.315 m/s^2 (under --excitation)",
-                  .reason = "the comfort term w_a A/0.315 m/s^2 (Annex C: not uncomfortable below 0.315); 0 = "
-                            "not in J; limits as weight_stht",
+                  .reason =
+                      "the comfort term w_a A/0.315 m/s^2 (Annex C: not uncomfortable below 0.315); 0 = "
+                      "not in J; limits as weight_stht",
                   .at = [](JobSpec& s) -> double& { return s.weight_head_aw; }},
     Field<double>{.key = "weight_head_vdv",
                   .json = "/weight_head_vdv",
@@ -188,8 +190,9 @@ inline const auto kFields = std::tuple{
                   .min = 0.0,
                   .max = 1e6,
                   .help = "weight of the head's VDV over 8.5 m/s^1.75 (under --excitation)",
-                  .reason = "the comfort term w_v V/8.5 m/s^1.75 (Annex B: the caution zone's lower bound); 0 "
-                            "= not in J; limits as weight_stht",
+                  .reason =
+                      "the comfort term w_v V/8.5 m/s^1.75 (Annex B: the caution zone's lower bound); 0 "
+                      "= not in J; limits as weight_stht",
                   .at = [](JobSpec& s) -> double& { return s.weight_head_vdv; }},
     Field<std::string>{.key = "disc",
                        .json = "/disc",
@@ -250,8 +253,9 @@ inline const auto kFields = std::tuple{
                        .group = Group::vibration,
                        .help = "vibration of the comfort figures: sine (the sweep above) | psd:FILE.csv | "
                                "time:FILE.csv | road:CLASS:KMH (ISO 8608 A-E, e.g. road:C:60)",
-                       .reason = "the inputs of docs/comfort.md; a file must read cleanly (FILE:LINE errors) "
-                                 "and overlap the band; a road's speed within the quarter car's (0, 300] km/h",
+                       .reason =
+                           "the inputs of docs/comfort.md; a file must read cleanly (FILE:LINE errors) "
+                           "and overlap the band; a road's speed within the quarter car's (0, 300] km/h",
                        .choices = "sine, psd:FILE.csv, time:FILE.csv, road:A..E:KMH",
                        .at = [](JobSpec& s) -> std::string& { return s.vibration.form; }},
     Field<std::string>{.key = "algorithm",
@@ -307,8 +311,9 @@ void for_each_field(F&& f) {
 
 // Throws std::invalid_argument "invalid field 'KEY' (where): why (got VALUE)" for the first field that
 // breaks its row's limits or a rule between fields (both body fields or neither, BMI, range and band
-// ordered, weights not all zero, a usable excitation (its file read), fe-only options at their defaults for a lumped model, a known
-// algorithm). The one validator of a job: the CLI, the job file and the service all call it.
+// ordered, weights not all zero, a usable excitation (its file read), fe-only options at their defaults for a
+// lumped model, a known algorithm). The one validator of a job: the CLI, the job file and the service all
+// call it.
 void validate(const JobSpec& spec);
 
 // "range_deg[0], --range" for angle_min_deg: where a user sets the field.
