@@ -159,3 +159,33 @@ TEST(JobSchemaVibration, TheKeyIsOfTheValuesNotOfThePath) {
   EXPECT_NE(app::vibration_key(with("road:C:60")), app::vibration_key(with("road:D:60")));
   EXPECT_EQ(app::vibration_key(with("sine")), "sine");
 }
+
+// The values travel in the job's JSON too: the service stores a DDS request's pending job in this form.
+TEST(JobSchemaVibration, ValuesRoundTripThroughTheJobJson) {
+  JobSpec s = with("psd");
+  s.weight_head_aw = 1.0;
+  s.vibration.psd = seatpan::comfort::Psd{{0.5, 10.0, 20.0}, {0.01, 0.02, 0.01}};
+  const auto j = app::to_json(s);
+  EXPECT_EQ(j["excitation"]["values"]["psd"], nlohmann::json({0.01, 0.02, 0.01}));
+  const JobSpec back = app::spec_from_json(j);
+  ASSERT_TRUE(back.vibration.psd.has_value());
+  EXPECT_EQ(back.vibration.psd->frequency_hz, s.vibration.psd->frequency_hz);
+  EXPECT_EQ(app::vibration_key(back), app::vibration_key(s));
+  JobSpec t = with("time");
+  t.vibration.history = seatpan::comfort::TimeHistory{1e-3, std::vector<double>(1200, 0.2)};
+  const JobSpec tb = app::spec_from_json(app::to_json(t));
+  ASSERT_TRUE(tb.vibration.history.has_value());
+  EXPECT_EQ(tb.vibration.history->dt_s, 1e-3);
+  EXPECT_EQ(tb.vibration.history->acceleration_ms2.size(), 1200u);
+  // Values that do not match the form, or are malformed, are refused naming the field.
+  for (const char* bad : {R"({"excitation": {"values": {"frequency_hz": [1, 2], "psd": [0.1, 0.1]}}})",
+                          R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, 2]}}})",
+                          R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, "x"], "psd": [1, 1]}}})"}) {
+    try {
+      app::spec_from_json(nlohmann::json::parse(bad));
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("'excitation'"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "seatpan/app/schema.hpp"
@@ -135,6 +136,13 @@ void to_json(json& j, const JobSpec& s) {
     if (custom_body && row.key == "occupant") return;  // the preset is not used: it is not written
     j[json::json_pointer(std::string(row.json))] = row.of(s);
   });
+  // A vibration carried by value (a DDS request's: the service stores its pending jobs in this form).
+  if (s.vibration.psd)
+    j["excitation"]["values"] = {{"frequency_hz", s.vibration.psd->frequency_hz},
+                                 {"psd", s.vibration.psd->density}};
+  else if (s.vibration.history)
+    j["excitation"]["values"] = {{"time_step_s", s.vibration.history->dt_s},
+                                 {"acceleration_ms2", s.vibration.history->acceleration_ms2}};
 }
 
 json to_json(const JobSpec& s) {
@@ -200,8 +208,41 @@ void read(const json& v, const Field<T>& row, JobSpec& s) {
 
 }  // namespace
 
-void from_json(const json& j, JobSpec& s) {
-  if (!j.is_object()) throw std::invalid_argument("request must be a JSON object");
+namespace {
+
+// "excitation.values": the vibration's values (to_json's form), not a schema row of its own.
+void read_values(const json& v, JobSpec& s) {
+  const auto numbers_of = [](const json& a, const char* key) {
+    if (!a.is_array()) reject("excitation", fmt::format("values.{} must be an array of numbers", key));
+    std::vector<double> out;
+    for (const auto& x : a) {
+      if (!x.is_number()) reject("excitation", fmt::format("values.{} must be an array of numbers", key));
+      out.push_back(x.get<double>());
+    }
+    return out;
+  };
+  if (!v.is_object()) reject("excitation", "values must be a JSON object");
+  if (v.size() == 2 && v.contains("frequency_hz") && v.contains("psd"))
+    s.vibration.psd = comfort::Psd{numbers_of(v.at("frequency_hz"), "frequency_hz"), numbers_of(v.at("psd"), "psd")};
+  else if (v.size() == 2 && v.contains("time_step_s") && v.contains("acceleration_ms2") &&
+           v.at("time_step_s").is_number())
+    s.vibration.history = comfort::TimeHistory{v.at("time_step_s").get<double>(),
+                                               numbers_of(v.at("acceleration_ms2"), "acceleration_ms2")};
+  else
+    reject("excitation", "values must be {\"frequency_hz\": [...], \"psd\": [...]} or {\"time_step_s\": DT, "
+                         "\"acceleration_ms2\": [...]}");
+}
+
+}  // namespace
+
+void from_json(const json& in, JobSpec& s) {
+  if (!in.is_object()) throw std::invalid_argument("request must be a JSON object");
+  json j = in;
+  std::optional<json> values;
+  if (j.contains("excitation") && j["excitation"].is_object() && j["excitation"].contains("values")) {
+    values = j["excitation"]["values"];
+    j["excitation"].erase("values");
+  }
   check_known(j, "");
   s = JobSpec{};
   for_each_field([&](const auto& row) {
@@ -209,6 +250,7 @@ void from_json(const json& j, JobSpec& s) {
     const json::json_pointer p{std::string(row.json)};
     if (j.contains(p)) read(j.at(p), row, s);
   });
+  if (values) read_values(*values, s);
   if (j.contains("occupant") && (s.body_mass_kg != 0.0 || s.stature_m != 0.0))
     reject("occupant", "a custom body (body_mass_kg, stature_m) replaces the preset: give one or the other");
 }

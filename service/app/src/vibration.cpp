@@ -144,6 +144,8 @@ Vibration with_values(const JobSpec& spec) {
 comfort::Excitation comfort_excitation(const JobSpec& spec) {
   const std::string& form = spec.vibration.form;
   const auto [kind, rest] = split_form(form);
+  if ((spec.vibration.psd && kind != "psd") || (spec.vibration.history && kind != "time"))
+    reject(fmt::format("'{}' does not take the values of a {}", form, spec.vibration.psd ? "PSD" : "time history"));
   if (kind == "road") return road_excitation_of(spec, form, rest);
   try {
     if (form == "sine")
