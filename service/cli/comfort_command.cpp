@@ -39,8 +39,8 @@ void register_comfort(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "comfort",
       "ISO 2631-1 comfort of one design: a_w at seat and head, crest factor, MTVV, VDV, SEAT, label");
-  const auto c = add_job_options(
-      *cmd, {app::Group::model, app::Group::angle, app::Group::excitation, app::Group::vibration});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::angle,
+                                        app::Group::excitation, app::Group::vibration});
   auto csv = std::make_shared<bool>(false);
   cmd->add_flag("--csv", *csv, "print one CSV row of the headline figures (with its header)")
       ->excludes("--json");

@@ -178,9 +178,10 @@ TEST(JobSchemaVibration, ValuesRoundTripThroughTheJobJson) {
   EXPECT_EQ(tb.vibration.history->dt_s, 1e-3);
   EXPECT_EQ(tb.vibration.history->acceleration_ms2.size(), 1200u);
   // Values that do not match the form, or are malformed, are refused naming the field.
-  for (const char* bad : {R"({"excitation": {"values": {"frequency_hz": [1, 2], "psd": [0.1, 0.1]}}})",
-                          R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, 2]}}})",
-                          R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, "x"], "psd": [1, 1]}}})"}) {
+  for (const char* bad :
+       {R"({"excitation": {"values": {"frequency_hz": [1, 2], "psd": [0.1, 0.1]}}})",
+        R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, 2]}}})",
+        R"({"excitation": {"input": "psd", "values": {"frequency_hz": [1, "x"], "psd": [1, 1]}}})"}) {
     try {
       app::spec_from_json(nlohmann::json::parse(bad));
       ADD_FAILURE() << "accepted: " << bad;

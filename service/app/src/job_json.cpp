@@ -134,7 +134,12 @@ void to_json(json& j, const JobSpec& s) {
   for_each_field([&](const auto& row) {
     if (row.json.empty()) return;
     if (custom_body && row.key == "occupant") return;  // the preset is not used: it is not written
-    j[json::json_pointer(std::string(row.json))] = row.of(s);
+    const json::json_pointer p{std::string(row.json)};
+    if constexpr (Field<std::decay_t<decltype(row.of(s))>>::optional_number) {
+      if (row.of(s)) j[p] = *row.of(s);  // unset: not written
+    } else {
+      j[p] = row.of(s);
+    }
   });
   // A vibration carried by value (a DDS request's: the service stores its pending jobs in this form).
   if (s.vibration.psd)
@@ -188,6 +193,11 @@ void read(const json& v, const Field<T>& row, JobSpec& s) {
   if constexpr (std::is_same_v<T, double>) {
     if (!v.is_number()) reject(row.key, "must be a number");
     row.at(s) = v.get<double>();
+  } else if constexpr (Field<T>::optional_number) {
+    // null is unset, as a missing key is.
+    if (v.is_null()) return;
+    if (!v.is_number()) reject(row.key, fmt::format("must be a number, or null for {}", row.unset));
+    row.at(s) = v.get<double>();
   } else if constexpr (std::is_same_v<T, int>) {
     if (!v.is_number_integer()) reject(row.key, "must be an integer");
     const auto n = v.get<std::int64_t>();
@@ -223,14 +233,16 @@ void read_values(const json& v, JobSpec& s) {
   };
   if (!v.is_object()) reject("excitation", "values must be a JSON object");
   if (v.size() == 2 && v.contains("frequency_hz") && v.contains("psd"))
-    s.vibration.psd = comfort::Psd{numbers_of(v.at("frequency_hz"), "frequency_hz"), numbers_of(v.at("psd"), "psd")};
+    s.vibration.psd =
+        comfort::Psd{numbers_of(v.at("frequency_hz"), "frequency_hz"), numbers_of(v.at("psd"), "psd")};
   else if (v.size() == 2 && v.contains("time_step_s") && v.contains("acceleration_ms2") &&
            v.at("time_step_s").is_number())
     s.vibration.history = comfort::TimeHistory{v.at("time_step_s").get<double>(),
                                                numbers_of(v.at("acceleration_ms2"), "acceleration_ms2")};
   else
-    reject("excitation", "values must be {\"frequency_hz\": [...], \"psd\": [...]} or {\"time_step_s\": DT, "
-                         "\"acceleration_ms2\": [...]}");
+    reject("excitation",
+           "values must be {\"frequency_hz\": [...], \"psd\": [...]} or {\"time_step_s\": DT, "
+           "\"acceleration_ms2\": [...]}");
 }
 
 }  // namespace

@@ -51,8 +51,15 @@ struct JobSpec {
   double stature_m = 0.0;
   SeatContact seat_contact = SeatContact::rigid;  // fe only (docs/model.md, Seat contact)
   // fe only (docs/model.md, Calibrations). A calibration sets the seat contact itself, so seated needs
-  // seat_contact = rigid (its default).
+  // seat_contact = rigid (its default), or cushion (the body fitted on the tissue seat, on foam).
   Calibration calibration = Calibration::none;
+  // The seat (fe only; docs/model.md, Seat). Unset optionals: no backrest, the foam of seat.json, the
+  // spine share of posture.json.
+  std::optional<double> back_angle_deg;               // backrest angle from vertical
+  double lumbar_support_mm = 0.0;                     // > 0 needs a backrest
+  std::optional<double> cushion_stiffness_n_per_mm3;  // seat_contact cushion only
+  std::optional<double> cushion_damping_n_s_per_mm3;  // seat_contact cushion only
+  std::optional<double> spine_share;  // of a change of the trunk-thigh angle; set: the seat model's posture
   double angle_deg = 0.0;  // the one angle of modes, stht, pressure and export (not part of a search)
   double angle_min_deg = 0.0, angle_max_deg = 40.0;
   double weight_stht = 1.0, weight_pressure = 1.0;
