@@ -217,4 +217,39 @@ TEST_F(ServiceTest, RepeatedRequestIsAnsweredFromTheStoreAlsoAfterRestart) {
   EXPECT_TRUE(log_lines({"job.start"}).empty()) << "the restarted service ran the solver";
 }
 
+// The comfort block over DDS: a PSD file travels by value (seatpan-request reads it), the service's J
+// with a comfort weight is the in-process job's, the same contents under another path are answered from
+// the store, other contents and another excitation are not.
+TEST_F(ServiceTest, ComfortExcitationTravelsByValueAndKeysTheStore) {
+  start_service();
+  const auto write = [](const std::filesystem::path& p, double g) {
+    std::ofstream(p) << "frequency [Hz], psd [(m/s^2)^2/Hz]\n0.5, " << g << "\n10, " << 2 * g << "\n20, " << g
+                     << "\n";
+  };
+  const auto a = std::filesystem::temp_directory_path() / "seatpan-itest-a.csv";
+  const auto b = std::filesystem::temp_directory_path() / "seatpan-itest-b.csv";
+  const auto c = std::filesystem::temp_directory_path() / "seatpan-itest-c.csv";
+  write(a, 0.01), write(b, 0.01), write(c, 0.02);
+  const auto ask = [&](const std::string& excitation) {
+    return parse(request({"--model", "lumped7", "--weights", "1,0", "--weight-head-aw", "1", "--maxeval", "6",
+                          "--excitation", excitation, "--json"}));
+  };
+  const auto first = ask("psd:" + a.string());
+  ASSERT_EQ(first["status"], "OK") << first.dump();
+  EXPECT_EQ(first["cached"], false);
+  app::JobSpec spec;
+  spec.model = app::Model::lumped7;
+  spec.weight_pressure = 0.0, spec.weight_head_aw = 1.0, spec.maxeval = 6;
+  spec.vibration.form = "psd:" + a.string();
+  const app::JobResult local = app::run_job(spec);
+  EXPECT_NEAR(first["objective"].get<double>(), local.objective, 1e-12 * local.objective);
+  EXPECT_GT(local.head_aw_term, 0.0);
+  EXPECT_EQ(ask("psd:" + b.string())["cached"], true);  // the same values under another path
+  const auto other = ask("psd:" + c.string());
+  EXPECT_EQ(other["cached"], false);
+  EXPECT_NE(other["objective"], first["objective"]);
+  EXPECT_EQ(ask("road:C:60")["cached"], false);
+  for (const auto& p : {a, b, c}) std::filesystem::remove(p);
+}
+
 }  // namespace seatpan::itest
