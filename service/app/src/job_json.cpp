@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "seatpan/app/schema.hpp"
@@ -40,11 +41,19 @@ void to_json(json& j, const Evaluation& e) {
        {"stht_peak", number(e.stht_peak)},
        {"disc_pressure_max_mpa", number(e.disc_pressure_max_mpa)},
        {"disc_pressure_level", e.disc_pressure_level}};
+  // The comfort figures only where they were computed (a comfort term weighted): a job without them
+  // reads as it always did.
+  if (std::isfinite(e.head_aw_ms2) || std::isfinite(e.head_vdv_ms175)) {
+    j["head_aw_ms2"] = number(e.head_aw_ms2);
+    j["head_vdv_ms175"] = number(e.head_vdv_ms175);
+  }
 }
 
 void from_json(const json& j, Evaluation& e) {
   e = {number_from(j.at("angle_deg")), number_from(j.at("objective")), number_from(j.at("stht_peak")),
        number_from(j.at("disc_pressure_max_mpa")), j.value("disc_pressure_level", std::string())};
+  if (j.contains("head_aw_ms2")) e.head_aw_ms2 = number_from(j.at("head_aw_ms2"));
+  if (j.contains("head_vdv_ms175")) e.head_vdv_ms175 = number_from(j.at("head_vdv_ms175"));
 }
 
 json flat_bands_json(const std::vector<FlatBandDeg>& bands) {
@@ -72,6 +81,12 @@ void to_json(json& j, const JobResult& r) {
        {"nlopt_result", r.nlopt_result},
        {"message", r.message},
        {"elapsed_s", number(r.elapsed_s)}};
+  if (std::isfinite(r.head_aw_ms2) || std::isfinite(r.head_vdv_ms175)) {
+    j["head_aw_term"] = number(r.head_aw_term);
+    j["head_vdv_term"] = number(r.head_vdv_term);
+    j["head_aw_ms2"] = number(r.head_aw_ms2);
+    j["head_vdv_ms175"] = number(r.head_vdv_ms175);
+  }
 }
 
 void from_json(const json& j, JobResult& r) {
@@ -98,6 +113,13 @@ void from_json(const json& j, JobResult& r) {
   r.nlopt_result = j.at("nlopt_result").get<std::string>();
   if (j.contains("message")) r.message = j.at("message").get<std::string>();
   r.elapsed_s = number_from(j.at("elapsed_s"));
+  // Only in a result with comfort terms (to_json).
+  if (j.contains("head_aw_ms2")) {
+    r.head_aw_term = number_from(j.at("head_aw_term"));
+    r.head_vdv_term = number_from(j.at("head_vdv_term"));
+    r.head_aw_ms2 = number_from(j.at("head_aw_ms2"));
+    r.head_vdv_ms175 = number_from(j.at("head_vdv_ms175"));
+  }
 }
 
 json to_json(const JobResult& r) {
@@ -119,6 +141,13 @@ void to_json(json& j, const JobSpec& s) {
       j[p] = row.of(s);
     }
   });
+  // A vibration carried by value (a DDS request's: the service stores its pending jobs in this form).
+  if (s.vibration.psd)
+    j["excitation"]["values"] = {{"frequency_hz", s.vibration.psd->frequency_hz},
+                                 {"psd", s.vibration.psd->density}};
+  else if (s.vibration.history)
+    j["excitation"]["values"] = {{"time_step_s", s.vibration.history->dt_s},
+                                 {"acceleration_ms2", s.vibration.history->acceleration_ms2}};
 }
 
 json to_json(const JobSpec& s) {
@@ -189,8 +218,43 @@ void read(const json& v, const Field<T>& row, JobSpec& s) {
 
 }  // namespace
 
-void from_json(const json& j, JobSpec& s) {
-  if (!j.is_object()) throw std::invalid_argument("request must be a JSON object");
+namespace {
+
+// "excitation.values": the vibration's values (to_json's form), not a schema row of its own.
+void read_values(const json& v, JobSpec& s) {
+  const auto numbers_of = [](const json& a, const char* key) {
+    if (!a.is_array()) reject("excitation", fmt::format("values.{} must be an array of numbers", key));
+    std::vector<double> out;
+    for (const auto& x : a) {
+      if (!x.is_number()) reject("excitation", fmt::format("values.{} must be an array of numbers", key));
+      out.push_back(x.get<double>());
+    }
+    return out;
+  };
+  if (!v.is_object()) reject("excitation", "values must be a JSON object");
+  if (v.size() == 2 && v.contains("frequency_hz") && v.contains("psd"))
+    s.vibration.psd =
+        comfort::Psd{numbers_of(v.at("frequency_hz"), "frequency_hz"), numbers_of(v.at("psd"), "psd")};
+  else if (v.size() == 2 && v.contains("time_step_s") && v.contains("acceleration_ms2") &&
+           v.at("time_step_s").is_number())
+    s.vibration.history = comfort::TimeHistory{v.at("time_step_s").get<double>(),
+                                               numbers_of(v.at("acceleration_ms2"), "acceleration_ms2")};
+  else
+    reject("excitation",
+           "values must be {\"frequency_hz\": [...], \"psd\": [...]} or {\"time_step_s\": DT, "
+           "\"acceleration_ms2\": [...]}");
+}
+
+}  // namespace
+
+void from_json(const json& in, JobSpec& s) {
+  if (!in.is_object()) throw std::invalid_argument("request must be a JSON object");
+  json j = in;
+  std::optional<json> values;
+  if (j.contains("excitation") && j["excitation"].is_object() && j["excitation"].contains("values")) {
+    values = j["excitation"]["values"];
+    j["excitation"].erase("values");
+  }
   check_known(j, "");
   s = JobSpec{};
   for_each_field([&](const auto& row) {
@@ -198,6 +262,7 @@ void from_json(const json& j, JobSpec& s) {
     const json::json_pointer p{std::string(row.json)};
     if (j.contains(p)) read(j.at(p), row, s);
   });
+  if (values) read_values(*values, s);
   if (j.contains("occupant") && (s.body_mass_kg != 0.0 || s.stature_m != 0.0))
     reject("occupant", "a custom body (body_mass_kg, stature_m) replaces the preset: give one or the other");
 }

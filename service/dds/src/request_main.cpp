@@ -133,9 +133,10 @@ int main(int argc, char** argv) {
                  "identity in the --security profile (default: $SEATPAN_IDENTITY, else client)");
   cli.add_option("--file", file, "request as JSON (the `seatpan optimize` job format); flags override it");
   // The job's options, from the schema's rows: the same flags, help and defaults as `seatpan optimize`.
-  const app::JobOptions job_options(cli, spec,
-                                    {app::Group::model, app::Group::seat, app::Group::range,
-                                     app::Group::weights, app::Group::excitation, app::Group::search});
+  const app::JobOptions job_options(
+      cli, spec,
+      {app::Group::model, app::Group::seat, app::Group::range, app::Group::weights, app::Group::excitation,
+       app::Group::vibration, app::Group::search});
   cli.add_option("--timeout", timeout_s, "seconds to wait for the result")->check(dds::kPositiveSeconds);
   cli.add_option("--match-timeout", match_timeout_s,
                  "seconds to find a service before giving up with exit code 8 (unless --wait)")
