@@ -19,6 +19,13 @@ struct Context {
   std::exception_ptr error;
   bool budget_hit = false;
   int calls = 0;
+  const PhaseHooks* hooks = nullptr;
+};
+
+// One NLopt inequality constraint: which hook, and the phase's context for its errors.
+struct ConstraintContext {
+  Context* context;
+  std::size_t index;
 };
 
 double trampoline(const std::vector<double>& x, std::vector<double>& /*grad: derivative-free only*/,
@@ -29,7 +36,23 @@ double trampoline(const std::vector<double>& x, std::vector<double>& /*grad: der
   std::vector<double> xc(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) xc[i] = std::clamp(x[i], c.phase->lower[i], c.phase->upper[i]);
   try {
+    if (c.hooks && c.hooks->objective) return c.hooks->objective(*c.session, xc);
     return c.session->evaluate(xc).objective;
+  } catch (const BudgetExhausted&) {
+    c.budget_hit = true;
+  } catch (...) {
+    c.error = std::current_exception();
+  }
+  throw nlopt::forced_stop();
+}
+
+double constraint_trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+  auto& cc = *static_cast<ConstraintContext*>(data);
+  Context& c = *cc.context;
+  std::vector<double> xc(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) xc[i] = std::clamp(x[i], c.phase->lower[i], c.phase->upper[i]);
+  try {
+    return c.hooks->constraints[cc.index](*c.session, xc);
   } catch (const BudgetExhausted&) {
     c.budget_hit = true;
   } catch (...) {
@@ -60,7 +83,7 @@ nlopt::algorithm algorithm_by_name(const std::string& name) {
 
 }  // namespace
 
-PhaseReport run_nlopt_phase(EvaluationSession& session, const NloptPhase& phase) {
+PhaseReport run_nlopt_phase(EvaluationSession& session, const NloptPhase& phase, const PhaseHooks* hooks) {
   PhaseReport report{phase.phase, phase.algorithm, "", "", 0, 0};
   const int before = session.points();
   session.set_phase(phase.phase);
@@ -69,21 +92,34 @@ PhaseReport run_nlopt_phase(EvaluationSession& session, const NloptPhase& phase)
   nlopt::opt opt(algorithm_by_name(phase.algorithm), static_cast<unsigned>(phase.x0.size()));
   opt.set_lower_bounds(phase.lower);
   opt.set_upper_bounds(phase.upper);
-  opt.set_xtol_abs(phase.xtol);
+  if (hooks && !hooks->xtol_abs.empty())
+    opt.set_xtol_abs(hooks->xtol_abs);
+  else
+    opt.set_xtol_abs(phase.xtol);
   // Our budget is enforced in the session (strict); NLopt's maxeval only guards against an algorithm
   // circling among cached points for ever.
   opt.set_maxeval(10 * phase.budget + 10);
   if (phase.initial_step) opt.set_initial_step(*phase.initial_step);
-  Context ctx{&session, &phase, nullptr, false, 0};
+  Context ctx{&session, &phase, nullptr, false, 0, hooks};
   opt.set_min_objective(trampoline, &ctx);
+  std::vector<ConstraintContext> constraint_ctx;
+  if (hooks) {
+    constraint_ctx.reserve(hooks->constraints.size());  // stable addresses for NLopt's void*
+    for (std::size_t k = 0; k < hooks->constraints.size(); ++k) {
+      constraint_ctx.push_back({&ctx, k});
+      opt.add_inequality_constraint(constraint_trampoline, &constraint_ctx.back(), hooks->tolerances.at(k));
+    }
+  }
 
   std::vector<double> x = phase.x0;
   double f = 0.0;
   try {
     report.nlopt_result = nlopt_result_name(opt.optimize(x, f));
-    report.stop_reason = report.nlopt_result == "XTOL_REACHED"
-                             ? fmt::format("step below xtol = {} deg", phase.xtol)
-                             : fmt::format("NLopt returned {}", report.nlopt_result);
+    report.stop_reason =
+        report.nlopt_result == "XTOL_REACHED"
+            ? (hooks && !hooks->xtol_abs.empty() ? std::string("step below xtol in every variable")
+                                                 : fmt::format("step below xtol = {} deg", phase.xtol))
+            : fmt::format("NLopt returned {}", report.nlopt_result);
   } catch (const nlopt::roundoff_limited&) {
     // Documented as "typically a useful result"; the best evaluated point is kept anyway.
     report.nlopt_result = "ROUNDOFF_LIMITED";

@@ -64,6 +64,24 @@ Term Objective::extra_term(const std::string& key, double weight, double referen
           reference};
 }
 
+Objective Objective::reweighted(const std::vector<double>& weights) const {
+  if (weights.size() != terms_.size())
+    throw std::invalid_argument(
+        fmt::format("objective: {} weight(s) for {} term(s)", weights.size(), terms_.size()));
+  Objective out = *this;
+  out.used_.clear();
+  out.warnings_.clear();
+  out.bound_ = false;
+  bool any = false;
+  for (std::size_t k = 0; k < weights.size(); ++k) {
+    out.terms_[k].weight = weights[k];
+    check_term(out.terms_[k]);
+    any = any || weights[k] > 0.0;
+  }
+  if (!any) throw std::invalid_argument("objective: the weights must not all be zero");
+  return out;
+}
+
 void Objective::bind(const DesignPoint& at, const Metrics& first) {
   if (bound_) return;
   used_.assign(terms_.size(), false);

@@ -85,6 +85,10 @@ class Objective {
   // is NaN/infinite.
   ObjectiveValue evaluate(const Metrics& metrics) const;
 
+  // An unbound copy with every term's weight replaced (`weights` in terms() order, each finite and >= 0,
+  // not all zero): the sub-problems of a Pareto front (pareto.hpp). Throws std::invalid_argument.
+  Objective reweighted(const std::vector<double>& weights) const;
+
   const DiscSelection& discs() const { return discs_; }
   const std::vector<Term>& terms() const { return terms_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
