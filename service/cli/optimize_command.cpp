@@ -1,5 +1,7 @@
 #include <fmt/core.h>
 
+#include <memory>
+
 #include "commands.hpp"
 #include "common.hpp"
 #include "seatpan/app/job_json.hpp"
@@ -9,12 +11,73 @@
 
 namespace seatpan::cli {
 
+namespace {
+
+// CSV: the front with --pareto (one row per design: its variables, the two terms, how it was found),
+// otherwise every evaluated design (its variables, J, S, P).
+void print_design_csv(const app::JobResult& r) {
+  std::string head;
+  for (const auto& v : r.design) head += v.key + ",";
+  if (!r.pareto_terms.empty()) {
+    fmt::print("{}{},{},subproblem\n", head, r.pareto_terms[0], r.pareto_terms[1]);
+    for (const auto& p : r.pareto) {
+      for (double x : p.design) fmt::print("{},", x);
+      fmt::print("{},{},\"{}\"\n", p.first, p.second, p.subproblem);
+    }
+    return;
+  }
+  fmt::print("{}objective,stht_peak,disc_pressure_max_mpa,disc_pressure_level\n", head);
+  for (const auto& e : r.evaluations) {
+    for (double x : e.design) fmt::print("{},", x);
+    fmt::print("{},{},{},{}\n", e.objective, e.stht_peak, e.disc_pressure_max_mpa, e.disc_pressure_level);
+  }
+}
+
+void print_design(const app::JobResult& r, const app::JobSpec& s) {
+  fmt::print("optimal design ({}, weights {},{}):\n", app::ModelEvaluator(s).name(), s.weight_stht,
+             s.weight_pressure);
+  for (const auto& v : r.design)
+    if (v.varied)
+      fmt::print("  {:<10} {:>10.4g} {:<6} (searched {:g}..{:g}{})\n", v.name, v.value, v.unit, v.lower,
+                 v.upper, v.at_bound ? ", on a bound" : "");
+    else
+      fmt::print("  {:<10} {:>10.4g} {:<6} (fixed)\n", v.name, v.value, v.unit);
+  fmt::print("objective J = {:.5f} = {:.5f} (STHT) + {:.5f} (disc pressure)\n", r.objective, r.stht_term,
+             r.pressure_term);
+  fmt::print("STHT peak {:.4f} at {:.3f} Hz; max disc pressure ({}) {:.4f} MPa at {}\n", r.stht_peak,
+             r.stht_peak_frequency_hz, r.disc_selection, r.disc_pressure_max_mpa, r.disc_pressure_level);
+  for (const auto& c : r.constraints)
+    fmt::print("constraint {}: {} (g = {:.3g})\n", c.name, c.satisfied ? "met" : "VIOLATED", c.value);
+  fmt::print("{} evaluations, NLopt {}, {:.2f} s\n", r.evaluations.size(), r.nlopt_result, r.elapsed_s);
+  if (!r.pareto_terms.empty()) {
+    fmt::print("Pareto front, {} vs {} ({} design(s); {} removed as dominated):\n", r.pareto_terms[0],
+               r.pareto_terms[1], r.pareto.size(), r.pareto_removed.size());
+    std::string head;
+    for (const auto& v : r.design)
+      if (v.varied) head += fmt::format("{:>10} ", v.name);
+    fmt::print("  {}{:>12} {:>12}  sub-problem\n", head, r.pareto_terms[0], r.pareto_terms[1]);
+    for (const auto& p : r.pareto) {
+      std::string row;
+      for (std::size_t i = 0; i < r.design.size(); ++i)
+        if (r.design[i].varied) row += fmt::format("{:>10.4g} ", p.design[i]);
+      fmt::print("  {}{:>12.5g} {:>12.5g}  {}\n", row, p.first, p.second, p.subproblem);
+    }
+  }
+  if (!r.message.empty()) fmt::print("{}\n", r.message);
+}
+
+}  // namespace
+
 void register_optimize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "find the seat-pan angle minimising the weighted STHT + disc-pressure objective");
   const auto c = add_job_options(*cmd, {app::Group::model, app::Group::range, app::Group::weights,
-                                        app::Group::excitation, app::Group::search});
-  cmd->callback([c] {
+                                        app::Group::excitation, app::Group::search, app::Group::design});
+  auto csv = std::make_shared<bool>(false);
+  cmd->add_flag("--csv", *csv,
+                "print CSV: the evaluated designs (with --pareto: the Pareto front) instead of the summary")
+      ->excludes("--json");
+  cmd->callback([c, csv] {
     const auto& s = c->spec;
     const auto r = app::run_job(s, [meter = app::ProgressMeter()](const app::Progress& p) {
       // maxeval is a budget the optimiser usually stops short of: the ETA is an upper bound.
@@ -30,6 +93,20 @@ void register_optimize(CLI::App& app) {
       // The mesh the answer used; none for the 1-D models.
       j["mesh"] = s.model == app::Model::fe ? std::string(app::name(s.mesh)) : std::string();
       print_json(j);
+      return;
+    }
+    if (!r.design.empty()) {
+      if (*csv)
+        print_design_csv(r);
+      else
+        print_design(r, s);
+      return;
+    }
+    if (*csv) {
+      fmt::print("angle_deg,objective,stht_peak,disc_pressure_max_mpa,disc_pressure_level\n");
+      for (const auto& e : r.evaluations)
+        fmt::print("{},{},{},{},{}\n", e.angle_deg, e.objective, e.stht_peak, e.disc_pressure_max_mpa,
+                   e.disc_pressure_level);
       return;
     }
     fmt::print("optimal seat-pan angle: {:.3f} deg   ({} over {:.0f}..{:.0f} deg, weights {},{})\n",

@@ -34,6 +34,7 @@ JobSpec base_for(const app::Field<T>& row) {
   if (row.key == "angle_max_deg") s.angle_min_deg = 0.0;
   if (row.key == "fmin_hz") s.excitation.fmax_hz = 100.0;
   if (row.key == "fmax_hz") s.excitation.fmin_hz = 0.1;
+  if (row.key == "pareto_points") s.vary = "angle", s.pareto = "stht,pressure";  // applies with a front only
   return s;
 }
 

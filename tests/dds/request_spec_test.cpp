@@ -128,6 +128,20 @@ TEST(RequestSpec, FillRequestRejectsOversizeStrings) {
   EXPECT_NO_THROW(seatpan::dds::fill_request(r, {}, std::string(seatpan_MAX_ID, 'c'), "id", 1));
 }
 
+// The design search's fields are not on the wire: a job that sets them is refused by name, not sent
+// as a different (1-D) question.
+TEST(RequestSpec, DesignFieldsAreRefused) {
+  seatpan_DesignRequest r{};
+  seatpan::app::JobSpec s;
+  s.vary = "angle";
+  try {
+    seatpan::dds::fill_request(r, s, "client", "id", 1);
+    FAIL() << "accepted";
+  } catch (const InvalidRequest& e) {
+    EXPECT_NE(std::string(e.what()).find("'vary'"), std::string::npos) << e.what();
+  }
+}
+
 // A request from a client built before the field existed carries an empty seat_contact: the rigid seat,
 // with the same content key as a "rigid" request. "tissue" is a different FE job; the 1-D models have no
 // seat contact, so "tissue" for them is refused (it would be ignored), naming the field.
@@ -240,7 +254,9 @@ TEST(RequestSpec, LimitsAreTheJobSchemas) {
   seatpan::app::for_each_field([&](const auto& row) {
     using T = std::decay_t<decltype(row.of(seatpan::app::JobSpec{}))>;
     if constexpr (seatpan::app::Field<T>::numeric)
-      if (row.key != "angle_deg")  // not part of a request
+      // angle_deg: not part of a request; the design search's rows: not on the wire yet (fill_request
+      // refuses a job that sets them, RequestSpec.DesignFieldsAreRefused).
+      if (row.key != "angle_deg" && row.group != seatpan::app::Group::design)
         limits.push_back({std::string(row.key), double(row.min), double(row.max),
                           row.lower == seatpan::app::Lower::open, std::is_integral_v<T>});
   });

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "seatpan/app/design_job.hpp"
 #include "seatpan/app/model_evaluator.hpp"
 #include "seatpan/app/schema.hpp"
 #include "seatpan/optimizer/driver.hpp"
@@ -69,6 +70,8 @@ SweepResult run_sweep(const JobSpec& spec, double step_deg, const ProgressFn& pr
 
 JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::atomic<bool>* cancel) {
   validate(spec);
+  // Design variables named: the n-variable search (design_job.hpp); otherwise the 1-D search below.
+  if (!spec.vary.empty()) return run_design_job(spec, progress, cancel);
   const auto t0 = std::chrono::steady_clock::now();
 
   ModelEvaluator evaluator(spec);

@@ -32,6 +32,81 @@ std::vector<double> numbers_from(const json& j) {
   return v;
 }
 
+// {"angle_deg": 12.3, ...}: a design vector by the job fields it sets.
+json design_object(const std::vector<DesignValue>& vars, const std::vector<double>& x) {
+  json d = json::object();
+  for (std::size_t i = 0; i < vars.size() && i < x.size(); ++i) d[vars[i].key] = number(x[i]);
+  return d;
+}
+
+json pareto_json(const JobResult& r, const std::vector<ParetoDesign>& points) {
+  json a = json::array();
+  for (const auto& p : points)
+    a.push_back(
+        {{"design", design_object(r.design, p.design)},
+         {"terms", {{r.pareto_terms.at(0), number(p.first)}, {r.pareto_terms.at(1), number(p.second)}}},
+         {"subproblem", p.subproblem}});
+  return a;
+}
+
+// The n-variable search's part of a result: "design" (the contract's), the variables searched, the
+// constraints at the optimum and, with a front, "pareto" and "pareto_removed".
+void add_design_json(json& j, const JobResult& r) {
+  std::vector<double> x;
+  json vars = json::array();
+  for (const auto& v : r.design) {
+    x.push_back(v.value);
+    vars.push_back({{"name", v.name},
+                    {"key", v.key},
+                    {"unit", v.unit},
+                    {"varied", v.varied},
+                    {"lower", number(v.lower)},
+                    {"upper", number(v.upper)},
+                    {"at_bound", v.at_bound}});
+  }
+  j["design"] = design_object(r.design, x);
+  j["design_variables"] = vars;
+  json c = json::array();
+  for (const auto& k : r.constraints)
+    c.push_back({{"name", k.name}, {"g", number(k.value)}, {"satisfied", k.satisfied}});
+  j["constraints"] = c;
+  if (!r.pareto_terms.empty()) {
+    j["pareto_terms"] = r.pareto_terms;
+    j["pareto"] = pareto_json(r, r.pareto);
+    j["pareto_removed"] = pareto_json(r, r.pareto_removed);
+  }
+}
+
+void read_design_json(const json& j, JobResult& r) {
+  if (!j.contains("design_variables")) return;
+  for (const auto& v : j.at("design_variables")) {
+    DesignValue d;
+    d.name = v.at("name").get<std::string>();
+    d.key = v.at("key").get<std::string>();
+    d.unit = v.at("unit").get<std::string>();
+    d.varied = v.at("varied").get<bool>();
+    d.lower = number_from(v.at("lower"));
+    d.upper = number_from(v.at("upper"));
+    d.at_bound = v.at("at_bound").get<bool>();
+    d.value = number_from(j.at("design").at(d.key));
+    r.design.push_back(d);
+  }
+  for (const auto& c : j.at("constraints"))
+    r.constraints.push_back(
+        {c.at("name").get<std::string>(), number_from(c.at("g")), c.at("satisfied").get<bool>()});
+  if (!j.contains("pareto_terms")) return;
+  r.pareto_terms = j.at("pareto_terms").get<std::vector<std::string>>();
+  for (const auto* key : {"pareto", "pareto_removed"})
+    for (const auto& p : j.at(key)) {
+      ParetoDesign d;
+      for (const auto& v : r.design) d.design.push_back(number_from(p.at("design").at(v.key)));
+      d.first = number_from(p.at("terms").at(r.pareto_terms.at(0)));
+      d.second = number_from(p.at("terms").at(r.pareto_terms.at(1)));
+      d.subproblem = p.at("subproblem").get<std::string>();
+      (std::string(key) == "pareto" ? r.pareto : r.pareto_removed).push_back(std::move(d));
+    }
+}
+
 }  // namespace
 
 void to_json(json& j, const Evaluation& e) {
@@ -40,11 +115,16 @@ void to_json(json& j, const Evaluation& e) {
        {"stht_peak", number(e.stht_peak)},
        {"disc_pressure_max_mpa", number(e.disc_pressure_max_mpa)},
        {"disc_pressure_level", e.disc_pressure_level}};
+  if (!e.design.empty()) j["design"] = numbers(e.design);  // n-variable search only
 }
 
 void from_json(const json& j, Evaluation& e) {
-  e = {number_from(j.at("angle_deg")), number_from(j.at("objective")), number_from(j.at("stht_peak")),
-       number_from(j.at("disc_pressure_max_mpa")), j.value("disc_pressure_level", std::string())};
+  e = {number_from(j.at("angle_deg")),
+       number_from(j.at("objective")),
+       number_from(j.at("stht_peak")),
+       number_from(j.at("disc_pressure_max_mpa")),
+       j.value("disc_pressure_level", std::string()),
+       j.contains("design") ? numbers_from(j.at("design")) : std::vector<double>{}};
 }
 
 json flat_bands_json(const std::vector<FlatBandDeg>& bands) {
@@ -72,6 +152,7 @@ void to_json(json& j, const JobResult& r) {
        {"nlopt_result", r.nlopt_result},
        {"message", r.message},
        {"elapsed_s", number(r.elapsed_s)}};
+  if (!r.design.empty()) add_design_json(j, r);
 }
 
 void from_json(const json& j, JobResult& r) {
@@ -98,6 +179,7 @@ void from_json(const json& j, JobResult& r) {
   r.nlopt_result = j.at("nlopt_result").get<std::string>();
   if (j.contains("message")) r.message = j.at("message").get<std::string>();
   r.elapsed_s = number_from(j.at("elapsed_s"));
+  read_design_json(j, r);
 }
 
 json to_json(const JobResult& r) {
@@ -112,6 +194,8 @@ void to_json(json& j, const JobSpec& s) {
   for_each_field([&](const auto& row) {
     if (row.json.empty()) return;
     if (custom_body && row.key == "occupant") return;  // the preset is not used: it is not written
+    // The design search's fields only when set: a 1-D job's file stays what it always was.
+    if (row.group == Group::design && row.of(s) == row.of(JobSpec{})) return;
     j[json::json_pointer(std::string(row.json))] = row.of(s);
   });
 }

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "seatpan/app/design_job.hpp"
 #include "seatpan/optimizer/algorithm.hpp"
 #include "seatpan/spine/anatomy.hpp"
 
@@ -149,6 +150,7 @@ std::string where(std::string_view key) {
 void validate(const JobSpec& spec) {
   for_each_field([&](const auto& row) { check_row(row, spec); });
   check_relations(spec);
+  check_design(spec);
 }
 
 std::string markdown_table() {

@@ -130,6 +130,9 @@ void fill_request(seatpan_DesignRequest& out, const app::JobSpec& s, std::string
   out.maxeval = static_cast<std::uint32_t>(s.maxeval);
   // The IDL has no disc field yet: refuse rather than silently answer for the lumbar discs.
   if (s.disc != "lumbar") reject("disc", "the DDS request carries only the default 'lumbar' so far");
+  // Nor the design search's fields: refuse rather than answer a different question.
+  if (!s.vary.empty())
+    reject("vary", "the DDS request carries no design variables so far: run seatpan optimize --vary locally");
 }
 
 std::string content_key(const app::JobSpec& s) {

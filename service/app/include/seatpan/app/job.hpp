@@ -47,11 +47,45 @@ struct JobSpec {
   std::string algorithm = "default";  // default = GN_DIRECT_L+LN_BOBYQA; or optimizer::parse_strategy's names
   double xtol_deg = 0.1;
   int maxeval = 25;
+  // The n-variable design search (design_job.hpp, docs/design.md). Empty `vary`: today's 1-D search over
+  // [angle_min_deg, angle_max_deg]. Otherwise the named variables are searched (maxeval per variable), the
+  // others held at their fields' values (the pan angle at angle_deg), within `bounds` ("back=10:40,...";
+  // unnamed: their default ranges, the angle's [angle_min_deg, angle_max_deg]).
+  std::string vary;
+  std::string bounds;
+  std::string pareto;      // "stht,pressure": also the Pareto front of these two terms (needs vary)
+  int pareto_points = 5;   // designs on the front before dominated ones are removed
 };
 
 struct Evaluation {
   double angle_deg, objective, stht_peak, disc_pressure_max_mpa;
   std::string disc_pressure_level;  // the worst of the selected discs ("" for a lumped model)
+  std::vector<double> design{};     // n-variable search: the point, in JobResult::design's order
+};
+
+// One design variable of an n-variable search (JobSpec::vary): where the optimum put it.
+struct DesignValue {
+  std::string name;  // "angle", "back", ...
+  std::string key;   // the job field it sets, "angle_deg"
+  std::string unit;
+  double value = 0.0;
+  bool varied = false;
+  double lower = 0.0, upper = 0.0;  // varied: the bounds searched
+  bool at_bound = false;            // varied: within its tolerance of a bound
+};
+
+// A design constraint g <= 0 at the optimum (e.g. the trunk-thigh angle range).
+struct ConstraintReport {
+  std::string name;
+  double value = 0.0;  // g
+  bool satisfied = true;
+};
+
+// One design of the Pareto front (JobSpec::pareto).
+struct ParetoDesign {
+  std::vector<double> design;        // in JobResult::design's order
+  double first = 0.0, second = 0.0;  // the two terms' metrics (e.g. MPa, and the STHT peak)
+  std::string subproblem;            // how it was found, e.g. "min pressure s.t. stht <= 1.42"
 };
 
 // A flat band of the answer: the angles whose J is within `label` of the minimum (optimizer/band.hpp).
@@ -82,6 +116,11 @@ struct JobResult {
   std::vector<std::string> warnings;  // on a bound, a wide band, a band edge not located, a dropped term
   std::string message;                // "warning: ...; " for each warning, then the stop reasons
   double elapsed_s = 0.0;
+  // n-variable search only (empty otherwise, and absent from the JSON):
+  std::vector<DesignValue> design;  // every design variable, varied or fixed
+  std::vector<ConstraintReport> constraints;
+  std::vector<std::string> pareto_terms;           // the two terms of the front
+  std::vector<ParetoDesign> pareto, pareto_removed;  // non-dominated by pareto_terms[0]; removed ones
 };
 
 struct Progress {

@@ -26,6 +26,7 @@ enum class Group {
   weights,     // the objective's weights
   excitation,  // the vertical sine: amplitude, band, points
   search,      // algorithm, tolerance, budget
+  design,      // the n-variable design search and the Pareto front (optimize)
 };
 
 enum class Lower { closed, open };  // open: the minimum itself is refused (a value must exceed it)
@@ -252,6 +253,44 @@ inline const auto kFields = std::tuple{
                .reason = "every evaluated point is in the result, and a DDS result carries at most 500 "
                          "(IDL MAX_EVALUATIONS)",
                .at = [](JobSpec& s) -> int& { return s.maxeval; }},
+    Field<std::string>{.key = "vary",
+                       .json = "/design/vary",
+                       .flags = "--vary",
+                       .group = Group::design,
+                       .help = "design variables to search, comma-separated (empty: the seat-pan angle over "
+                               "--range, as always); maxeval is then per variable",
+                       .reason = "docs/design.md: the names of the job fields a seat designer chooses; the "
+                                 "others stay at their fields' values (the pan angle at angle_deg)",
+                       .choices = "empty, or a list of angle",
+                       .at = [](JobSpec& s) -> std::string& { return s.vary; }},
+    Field<std::string>{.key = "bounds",
+                       .json = "/design/bounds",
+                       .flags = "--bounds",
+                       .group = Group::design,
+                       .help = "bounds of varied variables, NAME=LO:HI,... (default: each field's range; "
+                               "the angle's is --range)",
+                       .reason = "within the field's own limits; only for variables in vary",
+                       .choices = "empty, or NAME=LO:HI,... for names in vary",
+                       .at = [](JobSpec& s) -> std::string& { return s.bounds; }},
+    Field<std::string>{.key = "pareto",
+                       .json = "/design/pareto",
+                       .flags = "--pareto",
+                       .group = Group::design,
+                       .help = "also compute the Pareto front of two terms, e.g. stht,pressure (needs --vary)",
+                       .reason = "the objective's terms (docs/optimizer.md); epsilon-constraint sub-problems "
+                                 "(docs/design.md)",
+                       .choices = "empty, or two of stht, pressure",
+                       .at = [](JobSpec& s) -> std::string& { return s.pareto; }},
+    Field<int>{.key = "pareto_points",
+               .json = "/design/pareto_points",
+               .flags = "--pareto-points",
+               .group = Group::design,
+               .min = 2,
+               .max = 21,
+               .help = "designs on the Pareto front (the two anchors and the ones between)",
+               .reason = "each is one constrained search of maxeval per variable; 21 resolves a front "
+                         "finer than its own accuracy",
+               .at = [](JobSpec& s) -> int& { return s.pareto_points; }},
 };
 
 // Two fields set by one option ("--range LO,HI").
