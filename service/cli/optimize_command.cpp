@@ -1,9 +1,12 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "seatpan/app/design_job.hpp"
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/model_evaluator.hpp"
 #include "seatpan/app/progress_meter.hpp"
@@ -71,14 +74,25 @@ void print_design(const app::JobResult& r, const app::JobSpec& s) {
 void register_optimize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "find the seat-pan angle minimising the weighted STHT + disc-pressure objective");
-  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::range, app::Group::weights,
-                                        app::Group::excitation, app::Group::search, app::Group::design});
+  const auto c = add_job_options(
+      *cmd, {app::Group::model, app::Group::seat, app::Group::range, app::Group::weights,
+             app::Group::excitation, app::Group::search, app::Group::design, app::Group::angle});
   auto csv = std::make_shared<bool>(false);
   cmd->add_flag("--csv", *csv,
                 "print CSV: the evaluated designs (with --pareto: the Pareto front) instead of the summary")
       ->excludes("--json");
   cmd->callback([c, csv] {
     const auto& s = c->spec;
+    // --angle is the fixed pan angle of a design search that does not vary it; anywhere else it would be
+    // ignored.
+    if (c->options->given("angle_deg")) {
+      const auto names = app::varied_names(s);
+      if (names.empty() || std::find(names.begin(), names.end(), "angle") != names.end())
+        throw std::invalid_argument(
+            "--angle is the fixed pan angle of --vary without angle; the search's range is --range (or "
+            "--bounds "
+            "angle=LO:HI)");
+    }
     const auto r = app::run_job(s, [meter = app::ProgressMeter()](const app::Progress& p) {
       // maxeval is a budget the optimiser usually stops short of: the ETA is an upper bound.
       progress_line(meter.line({p.evaluations, p.max_evaluations, true, "evaluations", p.best_angle_deg,

@@ -2,6 +2,7 @@
 // answer, the JSON forms, and the Pareto front end to end on the coarse FE spine.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -61,7 +62,7 @@ TEST(DesignJob, SpaceHoldsEveryVariableAndVariesTheNamedOnes) {
   s.vary = "angle";
   s.bounds = "angle=5:35";
   const auto space = design_space(s);
-  ASSERT_EQ(space.size(), design_variables().size());
+  ASSERT_EQ(space.size(), 1u);  // the rigid seat without a backrest has only the pan angle
   const auto& a = space.variables().at(space.index("angle"));
   EXPECT_TRUE(a.varied);
   EXPECT_EQ(a.lower, 5.0);
@@ -131,7 +132,7 @@ TEST(DesignJob, VaryAngleIsTodaysSearch) {
   }
   EXPECT_EQ(design.on_bound, line.on_bound);
   EXPECT_EQ(design.nlopt_result, line.nlopt_result);
-  ASSERT_EQ(design.design.size(), design_variables().size());
+  ASSERT_EQ(design.design.size(), 1u);
 }
 
 // The front of the lumbar pressure against the STHT over the pan angle: non-dominated, sorted, the
@@ -160,6 +161,40 @@ TEST(DesignJob, ParetoFrontOnTheCoarseSpine) {
         << p.subproblem;
   const auto j = to_json(r);
   EXPECT_EQ(j.at("pareto").size(), r.pareto.size());
+}
+
+// The seat's fields as design variables: pan and back angle of the seated body on the cushion, with the
+// trunk-thigh constraint. The answer is the best feasible evaluated design, within the budget, its
+// constraints met, every design variable reported by its job field.
+TEST(DesignJob, PanAndBackAngleOnTheCushionSeat) {
+  JobSpec s;
+  s.calibration = Calibration::seated;
+  s.seat_contact = SeatContact::cushion;
+  s.back_angle_deg = 30.0;
+  s.vary = "angle,back";
+  s.maxeval = 15;  // per variable: 30 in all
+  const JobResult r = run_job(s);
+  EXPECT_LE(r.evaluations.size(), 30u);
+  ASSERT_EQ(r.design.size(), 5u);  // angle, back (varied); lumbar 0 mm, cushion k and c (seat.json's)
+  EXPECT_EQ(r.design[1].key, "back_angle_deg");
+  EXPECT_TRUE(r.design[0].varied && r.design[1].varied);
+  EXPECT_FALSE(r.design[2].varied);
+  EXPECT_EQ(r.design[2].key, "lumbar_support_mm");
+  EXPECT_EQ(r.design[3].key, "cushion_stiffness_n_per_mm3");
+  EXPECT_EQ(r.design[3].value, 4.0e-4);
+  ASSERT_EQ(r.constraints.size(), 2u);
+  for (const auto& c : r.constraints) EXPECT_TRUE(c.satisfied) << c.name;
+  const double tt = 90.0 + r.design[1].value - r.design[0].value;
+  EXPECT_GE(tt, 95.0 - 1e-3);
+  EXPECT_LE(tt, 120.0 + 1e-3);
+  double best = INFINITY;
+  for (const auto& e : r.evaluations) {
+    ASSERT_EQ(e.design.size(), 5u);
+    const double t = 90.0 + e.design[1] - e.design[0];
+    if (t >= 95.0 - 1e-3 && t <= 120.0 + 1e-3) best = std::min(best, e.objective);
+  }
+  EXPECT_EQ(r.objective, best);
+  EXPECT_EQ(r.optimal_angle_deg, r.design[0].value);
 }
 
 }  // namespace

@@ -69,7 +69,8 @@ void check_against_grids(bool constrained) {
   const double j_search = r.optimum.record.objective;
   EXPECT_LE(r.evaluation_count, 86) << "more than 1/10 of the dense 41 x 21 grid";
   EXPECT_TRUE(r.optimum.feasible);
-  std::printf("search: angle %.3f back %.3f J %.6f, %d solves\n", r.x[0], r.x[1], j_search, r.evaluation_count);
+  std::printf("search: angle %.3f back %.3f J %.6f, %d solves\n", r.x[0], r.x[1], j_search,
+              r.evaluation_count);
 
   auto feasible = [&](double pan, double back) {
     if (!constrained) return true;

@@ -18,6 +18,7 @@
 #include "seatpan/optimizer/errors.hpp"
 #include "seatpan/optimizer/pareto.hpp"
 #include "seatpan/spine/evaluation.hpp"
+#include "seatpan/spine/seat.hpp"
 
 namespace seatpan::app {
 
@@ -26,13 +27,43 @@ namespace {
 // A DDS result carries at most 500 evaluations (IDL EVALUATIONS_BOUND), as the maxeval row says.
 constexpr int kMaxDesignEvaluations = 500;
 
+std::pair<double, double> field_limits(std::string_view key);
+
+std::optional<double> cushion_value(const JobSpec& s, const std::optional<double>& v, double data) {
+  if (s.seat_contact != SeatContact::cushion) return std::nullopt;
+  return v.value_or(data);
+}
+
 const std::vector<DesignVariableRow> kRows{
-    {"angle", "angle_deg", "deg", [](const JobSpec& s) { return s.angle_deg; },
+    {"angle", "angle_deg", "deg", [](const JobSpec& s) -> std::optional<double> { return s.angle_deg; },
      [](JobSpec& s, double v) { s.angle_deg = v; },
      [](const JobSpec& s) {
        return std::pair{s.angle_min_deg, s.angle_max_deg};
      },
-     0.0},
+     true},
+    {"back", "back_angle_deg", "deg", [](const JobSpec& s) { return s.back_angle_deg; },
+     [](JobSpec& s, double v) { s.back_angle_deg = v; },
+     [](const JobSpec&) { return field_limits("back_angle_deg"); }, true},
+    {"lumbar", "lumbar_support_mm", "mm",
+     [](const JobSpec& s) -> std::optional<double> {
+       return s.back_angle_deg ? std::optional<double>(s.lumbar_support_mm) : std::nullopt;
+     },
+     [](JobSpec& s, double v) { s.lumbar_support_mm = v; },
+     [](const JobSpec&) { return field_limits("lumbar_support_mm"); }, false},
+    {"cushion-k", "cushion_stiffness_n_per_mm3", "N/mm^3",
+     [](const JobSpec& s) {
+       return cushion_value(s, s.cushion_stiffness_n_per_mm3,
+                            spine::default_seat_data().cushion.area_stiffness_n_per_mm3);
+     },
+     [](JobSpec& s, double v) { s.cushion_stiffness_n_per_mm3 = v; },
+     [](const JobSpec&) { return field_limits("cushion_stiffness_n_per_mm3"); }, false},
+    {"cushion-c", "cushion_damping_n_s_per_mm3", "N s/mm^3",
+     [](const JobSpec& s) {
+       return cushion_value(s, s.cushion_damping_n_s_per_mm3,
+                            spine::default_seat_data().cushion.area_damping_n_s_per_mm3);
+     },
+     [](JobSpec& s, double v) { s.cushion_damping_n_s_per_mm3 = v; },
+     [](const JobSpec&) { return field_limits("cushion_damping_n_s_per_mm3"); }, false},
 };
 
 [[noreturn]] void reject(std::string_view key, std::string_view why) {
@@ -68,8 +99,11 @@ std::pair<double, double> field_limits(std::string_view key) {
                                 std::numeric_limits<double>::infinity()};
   for_each_field([&](const auto& row) {
     using T = std::decay_t<decltype(row.of(JobSpec{}))>;
-    if constexpr (Field<T>::numeric)
+    if constexpr (Field<T>::numeric) {
       if (row.key == key) out = {double(row.min), double(row.max)};
+    } else if constexpr (Field<T>::optional_number) {
+      if (row.key == key) out = {row.min, row.max};
+    }
   });
   return out;
 }
@@ -114,22 +148,43 @@ std::pair<std::string, std::string> pareto_terms(const JobSpec& s) {
 double xtol_of(const DesignVariableRow& row, const JobSpec& s, double lo, double hi) {
   // Angles (deg) take xtol_deg itself; other units the same fraction of their range as xtol_deg is of
   // the 40 deg pan range (0.1 deg: 1/400).
-  return row.xtol_fraction == 0.0 ? s.xtol_deg : (hi - lo) * s.xtol_deg / 40.0;
+  return row.degrees ? s.xtol_deg : (hi - lo) * s.xtol_deg / 40.0;
 }
 
-// The model at a full design vector (design_variables() order): the job's fields with the vector's values.
+bool is_varied(const std::vector<std::string>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The rows of a job's design space, in design_variables() order.
+std::vector<const DesignVariableRow*> space_rows(const JobSpec& s) {
+  const auto names = split(s.vary, ',');
+  std::vector<const DesignVariableRow*> out;
+  for (const auto& r : kRows)
+    if (is_varied(names, r.name) || r.get(s)) out.push_back(&r);
+  return out;
+}
+
+// The model at a full design vector (the job's space_rows() order): the job's fields with the varied
+// variables' values (the fixed ones are the job's own fields already).
 class DesignEvaluator final : public optimizer::Evaluator {
  public:
-  explicit DesignEvaluator(JobSpec spec) : spec_(std::move(spec)), name_(ModelEvaluator(spec_).name()) {}
+  explicit DesignEvaluator(JobSpec spec)
+      : spec_(std::move(spec)),
+        rows_(space_rows(spec_)),
+        names_(split(spec_.vary, ',')),
+        name_(ModelEvaluator(spec_).name()) {}
   optimizer::Metrics evaluate(const optimizer::DesignPoint& p) override {
     JobSpec s = spec_;
-    for (std::size_t i = 0; i < kRows.size(); ++i) kRows[i].set(s, p.x.at(i));
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      if (is_varied(names_, rows_[i]->name)) rows_[i]->set(s, p.x.at(i));
     return to_metrics(spine::evaluate(build_model(s, s.angle_deg), evaluation_options(s.excitation)));
   }
   std::string name() const override { return name_; }
 
  private:
   JobSpec spec_;
+  std::vector<const DesignVariableRow*> rows_;
+  std::vector<std::string> names_;
   std::string name_;
 };
 
@@ -163,6 +218,16 @@ void check_design(const JobSpec& s) {
       reject("vary", fmt::format("'{}' is not a design variable (one of {})", n, design_variable_names()));
     if (!seen.insert(n).second) reject("vary", fmt::format("'{}' is named twice", n));
   }
+  if (s.model != Model::fe)
+    reject("vary", "needs model fe (the lumped models have no seat and no angle effect)");
+  const bool backrest = s.back_angle_deg.has_value() || is_varied(names, "back");
+  if (is_varied(names, "lumbar") && !backrest)
+    reject("vary", "lumbar needs a backrest: set back_angle_deg or vary back too");
+  for (const char* c : {"cushion-k", "cushion-c"})
+    if (is_varied(names, c) && s.seat_contact != SeatContact::cushion)
+      reject("vary", fmt::format("{} is the cushion's foam: needs seat_contact cushion (got {})", c,
+                                 name(s.seat_contact)));
+  if (s.lumbar_support_mm > 0.0 && !backrest) reject("lumbar_support_mm", "needs a backrest");
   const int n = static_cast<int>(names.size());
   if (s.maxeval * n > kMaxDesignEvaluations)
     reject("maxeval",
@@ -202,26 +267,31 @@ optimizer::DesignSpace design_space(const JobSpec& s) {
   const auto names = varied_names(s);
   const auto bounds = parse_bounds(s);
   optimizer::DesignSpace space;
-  for (const auto& row : kRows) {
-    optimizer::DesignVariable v{
-        std::string(row.name), std::string(row.unit), row.get(s), false, 0.0, 0.0, 0.0};
-    if (std::find(names.begin(), names.end(), row.name) != names.end()) {
-      const auto b = bounds.contains(std::string(row.name)) ? bounds.at(std::string(row.name)) : row.range(s);
+  for (const DesignVariableRow* row : space_rows(s)) {
+    const std::string name(row->name);
+    optimizer::DesignVariable v{name, std::string(row->unit), 0.0, false, 0.0, 0.0, 0.0};
+    if (is_varied(names, name)) {
+      const auto b = bounds.contains(name) ? bounds.at(name) : row->range(s);
       v.varied = true;
       v.lower = b.first;
       v.upper = b.second;
-      v.xtol = xtol_of(row, s, b.first, b.second);
-      v.value = std::clamp(v.value, v.lower, v.upper);  // the start of a local-only search
+      v.xtol = xtol_of(*row, s, b.first, b.second);
+      // The start of a local-only search: the job's value, else the middle of the range.
+      v.value = std::clamp(row->get(s).value_or(0.5 * (b.first + b.second)), v.lower, v.upper);
+    } else {
+      v.value = *row->get(s);
     }
     space.add(std::move(v));
   }
   return space;
 }
 
-std::vector<optimizer::DesignConstraint> design_constraints(const JobSpec& /*spec*/,
+std::vector<optimizer::DesignConstraint> design_constraints(const JobSpec& spec,
                                                             const optimizer::DesignSpace& space) {
-  // The trunk-thigh angle needs the backrest's angle: a design space without it has no such constraint.
-  if (!space.has("back")) return {};
+  // The trunk-thigh angle needs the backrest's angle: a design space without it has no such constraint,
+  // and one that varies neither angle leaves the seat's geometry as the user chose it.
+  const auto names = varied_names(spec);
+  if (!space.has("back") || (!is_varied(names, "angle") && !is_varied(names, "back"))) return {};
   return trunk_thigh_constraints(space, comfortable_trunk_thigh_range());
 }
 
@@ -289,8 +359,8 @@ JobResult run_design_job(const JobSpec& spec, const ProgressFn& progress, const 
       out.flat_bands.push_back({b.label(), b.lo.at(angle), b.hi.at(angle), b.located});
   for (std::size_t i = 0; i < space.size(); ++i) {
     const auto& v = space.variables()[i];
-    out.design.push_back(
-        {v.name, std::string(kRows[i].key), v.unit, r.x[i], v.varied, v.lower, v.upper, r.at_bound.at(i)});
+    out.design.push_back({v.name, std::string(space_rows(spec).at(i)->key), v.unit, r.x[i], v.varied, v.lower,
+                          v.upper, r.at_bound.at(i)});
     if (r.at_bound.at(i))
       out.warnings.push_back(
           fmt::format("the optimum {} = {:.4g} {} lies on a bound of its range [{:g}, {:g}]: J still falls "

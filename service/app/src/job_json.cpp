@@ -195,8 +195,15 @@ void to_json(json& j, const JobSpec& s) {
     if (row.json.empty()) return;
     if (custom_body && row.key == "occupant") return;  // the preset is not used: it is not written
     // The design search's fields only when set: a 1-D job's file stays what it always was.
-    if (row.group == Group::design && row.of(s) == row.of(JobSpec{})) return;
-    j[json::json_pointer(std::string(row.json))] = row.of(s);
+    if constexpr (std::is_same_v<std::decay_t<decltype(row.of(s))>, std::string> ||
+                  std::is_same_v<std::decay_t<decltype(row.of(s))>, int>)
+      if (row.group == Group::design && row.of(s) == row.of(JobSpec{})) return;
+    const json::json_pointer p{std::string(row.json)};
+    if constexpr (Field<std::decay_t<decltype(row.of(s))>>::optional_number) {
+      if (row.of(s)) j[p] = *row.of(s);  // unset: not written
+    } else {
+      j[p] = row.of(s);
+    }
   });
 }
 
@@ -242,6 +249,11 @@ template <class T>
 void read(const json& v, const Field<T>& row, JobSpec& s) {
   if constexpr (std::is_same_v<T, double>) {
     if (!v.is_number()) reject(row.key, "must be a number");
+    row.at(s) = v.get<double>();
+  } else if constexpr (Field<T>::optional_number) {
+    // null is unset, as a missing key is.
+    if (v.is_null()) return;
+    if (!v.is_number()) reject(row.key, fmt::format("must be a number, or null for {}", row.unset));
     row.at(s) = v.get<double>();
   } else if constexpr (std::is_same_v<T, int>) {
     if (!v.is_number_integer()) reject(row.key, "must be an integer");
