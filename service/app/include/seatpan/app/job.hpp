@@ -60,8 +60,8 @@ struct JobSpec {
   // unnamed: their default ranges, the angle's [angle_min_deg, angle_max_deg]).
   std::string vary;
   std::string bounds;
-  std::string pareto;      // "stht,pressure": also the Pareto front of these two terms (needs vary)
-  int pareto_points = 5;   // designs on the front before dominated ones are removed
+  std::string pareto;     // "stht,pressure": also the Pareto front of these two terms (needs vary)
+  int pareto_points = 5;  // designs on the front before dominated ones are removed
 };
 
 struct Evaluation {
@@ -126,7 +126,7 @@ struct JobResult {
   // n-variable search only (empty otherwise, and absent from the JSON):
   std::vector<DesignValue> design;  // every design variable, varied or fixed
   std::vector<ConstraintReport> constraints;
-  std::vector<std::string> pareto_terms;           // the two terms of the front
+  std::vector<std::string> pareto_terms;             // the two terms of the front
   std::vector<ParetoDesign> pareto, pareto_removed;  // non-dominated by pareto_terms[0]; removed ones
 };
 
