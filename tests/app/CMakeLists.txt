@@ -1,5 +1,6 @@
 add_executable(app_tests job_spec_test.cpp run_job_test.cpp schema_test.cpp progress_meter_test.cpp
-                         seat_fields_test.cpp vibration_test.cpp comfort_job_test.cpp)
+                         seat_fields_test.cpp vibration_test.cpp comfort_job_test.cpp
+                         seat_constraints_test.cpp design_job_test.cpp)
 target_link_libraries(app_tests PRIVATE seatpan_app seatpan_test_main)
 target_compile_definitions(app_tests PRIVATE SEATPAN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 if(TARGET seatpan)
@@ -8,9 +9,9 @@ if(TARGET seatpan)
   add_dependencies(app_tests seatpan)
 endif()
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
-                     TEST_FILTER "JobSpec*:JobSchema*:Progress*" PROPERTIES LABELS "unit")
+                     TEST_FILTER "JobSpec*:JobSchema*:Progress*:SeatConstraints*:DesignJob.Fields*:DesignJob.Space*:DesignJob.Job*:DesignJob.Result*" PROPERTIES LABELS "unit")
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
-                     TEST_FILTER "-JobSpec*:JobSchema*:Progress*:ComfortSearch*" PROPERTIES LABELS "verification")
+                     TEST_FILTER "-JobSpec*:JobSchema*:Progress*:SeatConstraints*:DesignJob.Fields*:DesignJob.Space*:DesignJob.Job*:DesignJob.Result*:ComfortSearch*" PROPERTIES LABELS "verification")
 # The FE spine through a search with a comfort term (minutes).
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "app."
                      TEST_FILTER "ComfortSearch*" PROPERTIES LABELS "slow" TIMEOUT 1500)

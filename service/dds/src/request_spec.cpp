@@ -220,6 +220,9 @@ void fill_request(seatpan_DesignRequest& out, const app::JobSpec& s, std::string
   out.spine_share = s.spine_share.value_or(0.0);
   // The IDL has no disc field yet: refuse rather than silently answer for the lumbar discs.
   if (s.disc != "lumbar") reject("disc", "the DDS request carries only the default 'lumbar' so far");
+  // Nor the design search's fields: refuse rather than answer a different question.
+  if (!s.vary.empty())
+    reject("vary", "the DDS request carries no design variables so far: run seatpan optimize --vary locally");
   try {
     write_vibration(out, s);
   } catch (const std::invalid_argument& e) {
