@@ -20,6 +20,7 @@ option(SEATPAN_WERROR "Treat warnings as errors" OFF)
 option(SEATPAN_BUILD_TESTS "Build the test suite" ON)
 option(SEATPAN_BUILD_BENCH "Build the benchmarks" ON)
 option(SEATPAN_BUILD_SERVICE "Build the DDS service and client (needs Cyclone DDS)" ON)
+option(SEATPAN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; scripts/fuzz)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -31,6 +32,15 @@ if(SEATPAN_WERROR)
 endif()
 if(SEATPAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SEATPAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEATPAN_FUZZ needs clang for C and C++ (scripts/fuzz sets CC=clang-14 CXX=clang++-14)")
+  endif()
+  # Coverage feedback for libFuzzer in every object; the fuzz targets alone link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

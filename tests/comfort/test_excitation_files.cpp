@@ -72,6 +72,9 @@ TEST(ExcitationFiles, RefusesEveryBadPsdFileNamingFileAndLine) {
                  ":2:", "expected 2 comma-separated values, got 3");
   expect_refused(read, "short.csv", kPsdHeader + "1, 1\n", ":",
                  "too short: a PSD needs at least 2 rows, found 1");
+  // 1e307 g^2/Hz is inf in SI (also tests/fuzz/corpus/fuzz_psd_csv/regress_scaled_overflow).
+  expect_refused(read, "overflow_g2.csv", "frequency [Hz], psd [g^2/Hz]\n1, 1e307\n2, 1\n",
+                 ":2:", "overflows when converted to SI units");
   EXPECT_THROW(read_psd_csv(testing::TempDir() + "comfort_does_not_exist.csv"), std::runtime_error);
 }
 
@@ -87,6 +90,11 @@ TEST(ExcitationFiles, RefusesEveryBadTimeHistoryNamingFileAndLine) {
   expect_refused(read, "t_nan.csv", kTimeHeader + "0, 1\n0.5, NaN\n", ":3:", "must be finite");
   expect_refused(read, "t_short.csv", kTimeHeader + "0, 1\n0.25, 1\n0.5, 0\n", ":", "too short");
   expect_refused(read, "t_one.csv", kTimeHeader + "0, 1\n", ":", "at least 2 samples, found 1");
+  // Finite in the file, not in SI (also tests/fuzz/corpus/fuzz_time_history_csv/regress_*).
+  expect_refused(read, "t_overflow_g.csv", "time [s], acceleration [g]\n0, 1e308\n1, 1\n2, 1\n",
+                 ":2:", "overflows when converted to SI units");
+  expect_refused(read, "t_span.csv", kTimeHeader + "-1e308, 1\n1e308, 1\n", ":",
+                 "too wide for a sample interval");
   std::string jitter = kTimeHeader;
   for (int i = 0; i <= 100; ++i) jitter += std::to_string(i * 0.02 + (i == 50 ? 0.001 : 0.0)) + ", 0\n";
   expect_refused(read, "t_jitter.csv", jitter, ":52:", "uniformly spaced");

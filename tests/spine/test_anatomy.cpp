@@ -78,6 +78,36 @@ TEST(Anatomy, MissingFieldIsNamed) {
   std::remove(path.c_str());
 }
 
+TEST(Anatomy, WrongTypesAndOutOfRangeIntegersAreRefusedNamingTheFile) {
+  // Regression inputs of tests/fuzz (corpus/fuzz_anatomy/regress_*): a string where a bone row has a
+  // number escaped as nlohmann's type_error, and an integer beyond int wrapped silently (4294967300 -> 4).
+  const nlohmann::json good = nlohmann::json::parse(std::ifstream(data_directory() + "/anatomy.json"));
+  const std::string path = ::testing::TempDir() + "/spine_anatomy_types.json";
+  const auto expect_error = [&](const nlohmann::json& j, const std::string& part) {
+    std::ofstream(path) << j.dump();
+    try {
+      load_anatomy(path);
+      ADD_FAILURE() << "accepted " << j.dump().substr(0, 80);
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json j = good;
+  j["bones"]["list"][0][1] = "12";
+  expect_error(j, "wrong type");
+  j = good;
+  j["masses"]["arm_levels"][0] = 3;
+  expect_error(j, "wrong type");
+  j = good;
+  j["mesh_levels"]["coarse"]["rings"] = 4294967300ULL;
+  expect_error(j, "mesh_levels.coarse.rings");
+  j = good;
+  j["mesh_levels"]["coarse"]["rings"] = -4294967296LL;
+  expect_error(j, "mesh_levels.coarse.rings");
+  std::remove(path.c_str());
+}
+
 TEST(Anatomy, BadRibCageDataIsNamed) {
   // The rib cage's levels must be disc joints between two vertebrae, and its factor must add stiffness.
   const nlohmann::json good = nlohmann::json::parse(std::ifstream(data_directory() + "/anatomy.json"));

@@ -115,6 +115,10 @@ std::vector<Row> read_two_columns(const std::string& path, const Column& xcol, c
           fmt::format("{}: expected 2 comma-separated values, got {}", where, fields.size()));
     Row r{number, xscale * parse_number(fields[0], where, xcol.name),
           yscale * parse_number(fields[1], where, ycol.name)};
+    // A finite value in g (or g^2/Hz) can overflow once scaled to SI (1e307 g^2/Hz -> inf).
+    if (!std::isfinite(r.y))
+      throw std::runtime_error(
+          fmt::format("{}: {} {} overflows when converted to SI units", where, ycol.name, fields[1]));
     if (!rows.empty() && r.x == rows.back().x)
       throw std::runtime_error(
           fmt::format("{}: {} {} repeats line {}", where, xcol.name, fields[0], rows.back().line));
@@ -158,6 +162,10 @@ TimeHistory read_time_history_csv(const std::string& path) {
     throw std::runtime_error(
         fmt::format("{}: too short: a time history needs at least 2 samples, found {}", path, rows.size()));
   const double dt = (rows.back().x - rows.front().x) / static_cast<double>(rows.size() - 1);
+  // Finite times can still span more than a double holds (-1e308 .. 1e308): no sample interval exists.
+  if (!std::isfinite(dt))
+    throw std::runtime_error(fmt::format("{}: the times span {} .. {} s, too wide for a sample interval",
+                                         path, rows.front().x, rows.back().x));
   TimeHistory th{dt, {}};
   const double duration = dt * static_cast<double>(rows.size());  // each sample stands for one step
   if (duration < 1.0)

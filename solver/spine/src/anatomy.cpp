@@ -4,9 +4,11 @@
 #include <tuple>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -54,6 +56,12 @@ struct Reader {
   int integer(const json& j, const std::string& key, const std::string& path, int min) const {
     const json& v = at(j, key, path);
     if (!v.is_number_integer()) fail(path + key, "is not an integer");
+    // get<int>() would silently wrap a value beyond int (4294967300 -> 4).
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <=
+                                                   static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                             : v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                                   v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) fail(path + key, "is out of range");
     const int x = v.get<int>();
     if (x < min) fail(path + key, "must be >= " + std::to_string(min));
     return x;
@@ -117,15 +125,9 @@ std::string data_directory() {
   return SEATPAN_SOURCE_DATA_DIR;
 }
 
-AnatomyData load_anatomy(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("anatomy: cannot open '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error("anatomy: '" + path + "' is not valid JSON: " + e.what());
-  }
+namespace {
+
+AnatomyData parse_anatomy(const json& j, const std::string& path) {
   const Reader r{path};
   AnatomyData d;
 
@@ -310,6 +312,26 @@ AnatomyData load_anatomy(const std::string& path) {
   if (std::sqrt(d.nucleus_area_fraction) + d.nucleus_posterior_offset >= 0.95)
     r.fail("nucleus.posterior_offset", "puts the nucleus outside the annulus");
   return d;
+}
+
+}  // namespace
+
+AnatomyData load_anatomy(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("anatomy: cannot open '" + path + "'");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error("anatomy: '" + path + "' is not valid JSON: " + e.what());
+  }
+  // The rows of bones, joints, trunk masses and arm levels are read with nlohmann's typed accessors, which
+  // throw json::type_error for a wrong type: the documented answer is a runtime_error naming the file.
+  try {
+    return parse_anatomy(j, path);
+  } catch (const json::exception& e) {
+    throw std::runtime_error("anatomy: '" + path + "': a field has the wrong type: " + e.what());
+  }
 }
 
 const AnatomyData& default_anatomy() {

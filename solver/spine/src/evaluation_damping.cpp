@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "seatpan/spine/damping.hpp"
 #include "seatpan/spine/evaluation.hpp"
 
 namespace seatpan::spine {
@@ -26,22 +27,24 @@ std::filesystem::path damping_file() {
 
 }  // namespace
 
-double default_damping_ratio() {
-  const auto path = damping_file();
+double default_damping_ratio() { return load_damping_ratio(damping_file().string()); }
+
+double load_damping_ratio(const std::string& path) {
   std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("evaluation: cannot open {}", path));
   nlohmann::json j;
   try {
     in >> j;
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(fmt::format("evaluation: {} is not valid JSON: {}", path.string(), e.what()));
+    throw std::runtime_error(fmt::format("evaluation: {} is not valid JSON: {}", path, e.what()));
   }
+  if (!j.is_object()) throw std::runtime_error(fmt::format("evaluation: {} is not a JSON object", path));
   if (!j.contains("modal_damping_ratio") || !j["modal_damping_ratio"].is_number())
-    throw std::runtime_error(
-        fmt::format("evaluation: {} has no numeric field 'modal_damping_ratio'", path.string()));
+    throw std::runtime_error(fmt::format("evaluation: {} has no numeric field 'modal_damping_ratio'", path));
   const double z = j["modal_damping_ratio"].get<double>();
   if (!(z > 0.0 && z < 1.0))
     throw std::runtime_error(
-        fmt::format("evaluation: {}: modal_damping_ratio {} must lie in (0, 1)", path.string(), z));
+        fmt::format("evaluation: {}: modal_damping_ratio {} must lie in (0, 1)", path, z));
   return z;
 }
 
