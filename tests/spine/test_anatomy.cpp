@@ -105,6 +105,16 @@ TEST(Anatomy, WrongTypesAndOutOfRangeIntegersAreRefusedNamingTheFile) {
   j = good;
   j["mesh_levels"]["coarse"]["rings"] = -4294967296LL;
   expect_error(j, "mesh_levels.coarse.rings");
+  // A number beyond double is nlohmann's out_of_range at parse time, not a parse_error.
+  std::string text = good.dump();
+  text.replace(text.find("\"stature_m\":") + 12, 0, "1e400,\"x\":");
+  std::ofstream(path) << text;
+  try {
+    load_anatomy(path);
+    ADD_FAILURE() << "accepted 1e400";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not valid JSON"), std::string::npos) << e.what();
+  }
   std::remove(path.c_str());
 }
 

@@ -322,7 +322,7 @@ AnatomyData load_anatomy(const std::string& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
     throw std::runtime_error("anatomy: '" + path + "' is not valid JSON: " + e.what());
   }
   // The rows of bones, joints, trunk masses and arm levels are read with nlohmann's typed accessors, which
