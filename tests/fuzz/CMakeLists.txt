@@ -19,7 +19,10 @@ target_compile_definitions(seatpan_fuzz_spine_data PRIVATE SEATPAN_SOURCE_DATA_D
 set(APP ${PROJECT_SOURCE_DIR}/service/core)
 add_library(seatpan_fuzz_app STATIC ${APP}/src/job_json.cpp ${APP}/src/validate.cpp)
 target_include_directories(seatpan_fuzz_app PUBLIC ${APP}/include ${PROJECT_SOURCE_DIR}/optimizer/include)
-target_link_libraries(seatpan_fuzz_app PUBLIC nlohmann_json::nlohmann_json fmt::fmt)
+# validate() checks disc names against the default anatomy; the DDS validator parses NLopt algorithm names.
+target_sources(seatpan_fuzz_app PRIVATE ${PROJECT_SOURCE_DIR}/optimizer/src/algorithm.cpp)
+target_link_libraries(seatpan_fuzz_app PUBLIC seatpan_fuzz_spine_data NLopt::nlopt nlohmann_json::nlohmann_json
+                                              fmt::fmt)
 
 function(seatpan_fuzz_target name)
   add_executable(${name} ${name}.cpp)
