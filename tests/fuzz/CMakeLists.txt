@@ -5,8 +5,8 @@ if(NOT SEATPAN_FUZZ)
 endif()
 
 # The parsers are compiled from their own sources rather than through the whole seatpan_spine/seatpan_app
-# libraries: those pull in the FE solver and the optimizer, which no parser calls and which would triple
-# the instrumented build's time (the same holds for seatpan_comfort's signal processing).
+# libraries: those pull in the FE solver and the optimizer (about 60 more instrumented files), which no
+# parser calls; likewise only the readers of seatpan_comfort. Files added to a parser must be added here.
 set(SPINE ${PROJECT_SOURCE_DIR}/solver/spine)
 add_library(seatpan_fuzz_spine_data STATIC ${SPINE}/src/anatomy.cpp ${SPINE}/src/calibration.cpp
                                            ${SPINE}/src/posture.cpp ${SPINE}/src/evaluation_damping.cpp)
