@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -268,6 +270,38 @@ TEST(Seat, InvalidSeatInputsNameTheField) {
   tissue.seat_contact = "tissue";
   tissue.cushion_stiffness_n_per_mm3 = 1e-3;
   rejects(tissue, "cushion_stiffness_n_per_mm3");
+}
+
+// seat.json as outside input (tests/fuzz/fuzz_seat.cpp): the shipped file loads; a number beyond double
+// (1e400: nlohmann's out_of_range at parse time, which escaped the loader as a json exception) and a
+// wrong type are a std::runtime_error naming the file (corpus/fuzz_seat/huge_number).
+TEST(SeatData, BadFilesAreRefusedNamingTheFile) {
+  const std::string shipped = data_directory() + "/seat.json";
+  EXPECT_FALSE(load_seat_data(shipped).backrest.levels.empty());
+  const std::string path = ::testing::TempDir() + "/spine_seat_bad.json";
+  const auto refused = [&](const std::string& text) {
+    { std::ofstream(path) << text; }
+    try {
+      load_seat_data(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    } catch (...) {
+      return std::string("an exception other than std::runtime_error");
+    }
+    return std::string("accepted");
+  };
+  std::ifstream in(shipped);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("\"mass_fraction\"");
+  ASSERT_NE(at, std::string::npos);
+  std::string huge = text;
+  huge.insert(at, "\"x\": 1e400, ");
+  const std::string e1 = refused(huge);
+  EXPECT_NE(e1.find(path), std::string::npos) << e1;
+  EXPECT_NE(e1.find("not valid JSON"), std::string::npos) << e1;
+  const std::string e2 = refused(R"({"thigh": {"mass_fraction": "0.1"}})");
+  EXPECT_NE(e2.find("thigh.mass_fraction"), std::string::npos) << e2;
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -115,7 +115,7 @@ SeatData load_seat_data(const std::string& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
     throw std::runtime_error("seat: '" + path + "' is not valid JSON: " + e.what());
   }
   return parse(j, path);
