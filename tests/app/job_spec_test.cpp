@@ -94,3 +94,30 @@ TEST(JobSpecJson, RoundTripAndUnknownKeys) {
   EXPECT_THROW(seatpan::app::spec_from_json({{"excitation", {{"rms", 1}}}}), std::invalid_argument);
   EXPECT_THROW(seatpan::app::spec_from_json(nlohmann::json::array()), std::invalid_argument);
 }
+
+TEST(JobSpecJson, IntegersBeyondIntAreRefusedAsWrittenNotWrapped) {
+  // get<int>() wraps 2^32 + 100 to 100 (a valid points value), and get<int64_t>() wraps 2^64 - 1 to -1:
+  // every such number is refused, naming the field and quoting the number the file holds.
+  const auto refusal = [](const char* text) {
+    try {
+      seatpan::app::spec_from_json(nlohmann::json::parse(text));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  for (const char* big : {"4294967396", "18446744073709551615", "9223372036854775807", "-4294967196",
+                          "-9223372036854775808", "2147483648"}) {
+    const std::string points = refusal((std::string(R"({"excitation": {"points": )") + big + "}}").c_str());
+    EXPECT_NE(points.find("invalid field 'points'"), std::string::npos) << big << ": " << points;
+    EXPECT_NE(points.find(std::string("(got ") + big + ")"), std::string::npos) << big << ": " << points;
+    const std::string maxeval = refusal((std::string(R"({"maxeval": )") + big + "}").c_str());
+    EXPECT_NE(maxeval.find("invalid field 'maxeval'"), std::string::npos) << big << ": " << maxeval;
+    EXPECT_NE(maxeval.find(std::string("(got ") + big + ")"), std::string::npos) << big << ": " << maxeval;
+  }
+  // Beyond uint64 nlohmann reads a float: not an integer.
+  EXPECT_NE(refusal(R"({"maxeval": 18446744073709551616})").find("must be an integer"), std::string::npos);
+  // The limits themselves still hold for values that fit.
+  EXPECT_EQ(refusal(R"({"maxeval": 500})"), "accepted");
+  EXPECT_NE(refusal(R"({"maxeval": 501})").find("invalid field 'maxeval'"), std::string::npos);
+}

@@ -161,10 +161,14 @@ void read(const json& v, const Field<T>& row, JobSpec& s) {
     row.at(s) = v.get<double>();
   } else if constexpr (std::is_same_v<T, int>) {
     if (!v.is_number_integer()) reject(row.key, "must be an integer");
-    const auto n = v.get<std::int64_t>();
-    if (n < std::numeric_limits<int>::min() || n > std::numeric_limits<int>::max())
-      reject(row.key, fmt::format("must be within {}..{} (got {})", row.min, row.max, n));
-    row.at(s) = static_cast<int>(n);
+    // Beyond int, get<int>() would wrap (4294967396 -> 100), and get<int64_t>() wraps an unsigned beyond
+    // int64 (18446744073709551615 -> -1): compare in the number's own type and print it as written.
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <=
+                                                   static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                             : v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                                   v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) reject(row.key, fmt::format("must be within {}..{} (got {})", row.min, row.max, v.dump()));
+    row.at(s) = v.get<int>();
   } else if constexpr (std::is_same_v<T, std::string>) {
     if (!v.is_string()) reject(row.key, "must be a string");
     row.at(s) = v.get<std::string>();
