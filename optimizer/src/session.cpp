@@ -55,6 +55,12 @@ const Metrics& EvaluationSession::metrics_for(const std::vector<double>& x, bool
   Metrics metrics;
   try {
     metrics = evaluator_.evaluate(DesignPoint{x});
+  } catch (const Cancelled& e) {
+    // The evaluator stopped inside the evaluation (its own poll of the caller's flag): a cancellation, not
+    // a failure of the model at x.
+    throw Cancelled(
+        fmt::format("{} at {}; {} evaluation(s) completed", e.what(), format_point(x), new_evaluations_),
+        new_evaluations_);
   } catch (const std::exception& e) {
     throw EvaluationError(
         fmt::format("evaluator '{}' failed at {}: {}", evaluator_.name(), format_point(x), e.what()), x);

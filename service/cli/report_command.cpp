@@ -108,8 +108,8 @@ void register_report(CLI::App& app) {
               }
             },
             &InterruptFlag::flag());
-      } catch (const app::JobCancelled&) {
-        interrupt.check("in the report's analyses");
+      } catch (const app::JobCancelled& e) {
+        interrupt.check(("in the report's analyses (" + std::string(e.what()) + ")").c_str());
         throw;
       }
     }();

@@ -28,8 +28,8 @@ else
   ok
 fi
 
-# 3. Ctrl-C (SIGINT) in the middle of a report: it stops, exits non-zero, and leaves neither --out nor a
-# staging directory. The signal is sent a second after the staging directory appears: the report computes
+# 3. Ctrl-C (SIGINT) in the middle of a report: it stops inside the running evaluation, exits non-zero,
+# and leaves neither --out nor a staging directory. The signal is sent a second after the staging directory appears: the report computes
 # everything (about 6 s on coarse) before it writes its first data file.
 # A background job of a script starts with SIGINT ignored: perl restores the default first, as a shell
 # does for a foreground command.
@@ -45,7 +45,10 @@ kill -INT $pid 2>/dev/null
 wait $pid
 rc=$?
 left="$(ls -A "$tmp" | grep -E '^(r|\.r\.partial-.*)$' | tr '\n' ' ')"
-if [[ $rc != 0 && -z "$left" ]] && grep -q "interrupted" "$tmp/err"; then
+# The signal lands while an FE evaluation runs (the report is nothing but evaluations until it writes):
+# it stops inside that evaluation, at its next analysis step, not after it.
+if [[ $rc != 0 && -z "$left" ]] && grep -q "interrupted" "$tmp/err" &&
+  grep -q "cancelled inside an evaluation" "$tmp/err"; then
   ok
 else
   bad "Ctrl-C in report: rc=$rc, left behind: '$left', stderr: $(tail -3 "$tmp/err")"

@@ -6,6 +6,8 @@
 
 #include "seatpan/app/job.hpp"
 #include "seatpan/app/job_json.hpp"
+#include "seatpan/app/model_evaluator.hpp"
+#include "seatpan/optimizer/errors.hpp"
 
 using seatpan::app::JobSpec;
 
@@ -78,6 +80,25 @@ TEST(RunJob, CancelAndInvalid) {
   EXPECT_THROW(seatpan::app::run_job(s), std::invalid_argument);
 }
 
+// The job's cancel flag reaches inside an FE evaluation: the evaluator polls it itself (before and after
+// the model build, then between the analysis steps) and stops with the optimiser's Cancelled, which the
+// session passes on as a cancellation.
+TEST(RunJob, CancelFlagStopsTheModelEvaluatorInsideTheEvaluation) {
+  JobSpec s;  // the FE spine, coarse mesh
+  std::atomic<bool> cancel{true};
+  seatpan::app::ModelEvaluator evaluator(s, &cancel);
+  try {
+    evaluator.evaluate(seatpan::optimizer::DesignPoint{{10.0}});
+    FAIL() << "expected optimizer::Cancelled";
+  } catch (const seatpan::optimizer::Cancelled& e) {
+    EXPECT_NE(std::string(e.what()).find("cancelled inside an evaluation, before the model build"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(seatpan::app::evaluation_options(s.excitation).cancelled);  // no flag: no check
+  EXPECT_TRUE(seatpan::app::evaluation_options(s.excitation, &cancel).cancelled());
+}
+
 // The sweep runs through the app like the optimiser: the spec's range and weights, the plateau rule, and a
 // lumped model's missing disc pressure reported (NaN in the rows, a warning) instead of invented.
 TEST(RunSweep, GridOverTheSpecsRange) {
@@ -98,7 +119,7 @@ TEST(RunSweep, GridOverTheSpecsRange) {
     EXPECT_TRUE(std::isnan(row.disc_pressure_max_mpa));
     EXPECT_DOUBLE_EQ(row.stht_peak, r.rows.front().stht_peak);  // 1-D: no angle effect
   }
-  EXPECT_EQ(r.best, 0u);  // flat J: the lowest angle
+  EXPECT_EQ(r.best, 0u);               // flat J: the lowest angle
   ASSERT_EQ(r.flat_bands.size(), 2u);  // flat J: both bands are the whole grid
   for (const auto& b : r.flat_bands) {
     EXPECT_EQ(b.lo_deg, 10.0);

@@ -275,5 +275,30 @@ TEST(evaluation, ExplicitAnatomyDataReachesTheModel) {
   EXPECT_GT(softer[0].frequency_hz, 0.3 * reference[0].frequency_hz);  // still stable, same mode
 }
 
+// Cancellation (EvaluationOptions::cancelled): polled between the steps and at every block Lanczos step.
+// A check that never fires counts the polls: at least the eight step boundaries. Firing at any one of them
+// (the first, one in the middle, the last) stops the evaluation there with fe::Cancelled saying where;
+// the result it would have given is not returned.
+TEST(evaluation, CoarseSpineCancelCheckStopsInsideTheEvaluation) {
+  int polls = 0;
+  spine::EvaluationOptions o;
+  o.cancelled = [&] { return ++polls < 0; };
+  const auto r = spine::evaluate(coarse_spine(), o);
+  EXPECT_DOUBLE_EQ(r.stht_peak, coarse_result().stht_peak);  // polling changes nothing
+  const int total = polls;
+  ASSERT_GE(total, 8);
+  for (const int n : {1, total / 2, total}) {
+    polls = 0;
+    o.cancelled = [&polls, n] { return ++polls == n; };
+    try {
+      spine::evaluate(coarse_spine(), o);
+      ADD_FAILURE() << "not cancelled at poll " << n << " of " << total;
+    } catch (const fe::Cancelled& e) {
+      EXPECT_EQ(polls, n);
+      EXPECT_EQ(std::string(e.what()).rfind("cancelled inside an evaluation, ", 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seatpan

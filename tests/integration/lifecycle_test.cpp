@@ -1,7 +1,10 @@
-// Service lifecycle: SIGKILL + restart, graceful SIGTERM, per-request TIMEOUT, BUSY on a full queue.
+// Service lifecycle: SIGKILL + restart, graceful SIGTERM (also inside an FE evaluation), per-request
+// TIMEOUT, BUSY on a full queue.
 // --job-delay makes the cheap jobs last long enough to be caught in flight.
 #include <gtest/gtest.h>
 #include <signal.h>
+
+#include <cstdio>
 
 #include "seatpan/dds/client.hpp"
 #include "seatpan/dds/qos_profiles.hpp"
@@ -54,6 +57,40 @@ TEST_F(ServiceTest, SigtermGivesEveryJobAFinalResultAndExitsZero) {
   const auto statuses = client.statuses();
   ASSERT_TRUE(statuses.contains("itest-1"));
   EXPECT_FALSE(statuses.at("itest-1").alive) << "the status instance was not disposed";
+}
+
+// SIGTERM while an FE evaluation runs: the cancellation reaches inside the evaluation (at its next analysis
+// step), so the service answers CANCELLED and exits without waiting for the evaluation, let alone the job.
+// The order is what is asserted, not a speed: the signal is sent once the first evaluation is reported (so
+// the second is running; a default-mesh evaluation takes seconds), and the answer must say that it was
+// cancelled inside an evaluation, before that evaluation completed. Cancelling only between evaluations
+// (the service before this test) gives "cancelled after N evaluation(s)" instead. The one window that
+// would fail it, the microseconds between two evaluations, is far narrower than one evaluation.
+TEST_F(ServiceTest, SigtermCancelsInsideAnEvaluationAndExitsWithinTheGracePeriod) {
+  start_service({"--workers", "1", "--grace", "2"});
+  dds::Client client(domain(), "stop-inside-client");
+  app::JobSpec spec;  // the paper's case on the FE spine: 25 evaluations
+  spec.mesh = app::Mesh::standard;
+  const std::string id = client.publish(spec);
+  bool signalled = false;
+  auto signalled_at = std::chrono::steady_clock::now();
+  const auto got = client.await(id, 600s, [&](const dds::ProgressUpdate& p) {
+    if (signalled || p.evaluations < 1) return;
+    kill_service(SIGTERM);
+    signalled = true;
+    signalled_at = std::chrono::steady_clock::now();
+  });
+  ASSERT_TRUE(signalled) << "no progress sample before the result";
+  ASSERT_TRUE(got) << "no result after SIGTERM";
+  EXPECT_EQ(wait_service(60s), 0);
+  const double stop_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled_at).count();
+  EXPECT_EQ(got->answer.status, seatpan_CANCELLED) << got->answer.message;
+  EXPECT_NE(got->answer.message.find("cancelled inside an evaluation"), std::string::npos)
+      << got->answer.message;
+  EXPECT_EQ(got->answer.message.find("cancelled after"), std::string::npos) << got->answer.message;
+  // For the record (not asserted: the machine's load decides it): SIGTERM to exit, with --grace 2.
+  std::printf("SIGTERM to exit: %.2f s (--grace 2); %s\n", stop_s, got->answer.message.c_str());
 }
 
 TEST_F(ServiceTest, SlowRequestIsAnsweredTimeout) {

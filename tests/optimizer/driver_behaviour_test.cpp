@@ -116,6 +116,30 @@ TEST(DriverCancel, CancelMidRunThrowsCancelledAndStopsEvaluating) {
   }
 }
 
+TEST(DriverCancel, EvaluatorStoppingInsideAnEvaluationIsACancellationNotAnError) {
+  // An evaluator that polls the cancel flag itself (the FE evaluation does, between its analysis steps)
+  // throws Cancelled from inside its 4th evaluation: the run ends Cancelled, naming the point, with the
+  // 3 completed evaluations counted, and not as the EvaluationError of a model failure.
+  int calls = 0;
+  auto eval = stht_only("polling-fe", [&](const std::vector<double>& x) {
+    if (++calls == 4) throw Cancelled("cancelled inside an evaluation, after the static preload", 0);
+    return 1.0 + std::pow(x[0] - 16.2, 2) / 400.0;
+  });
+  Objective j({1.0, 0.0});
+  try {
+    optimize(eval, j, OptimizeOptions{});
+    FAIL() << "expected Cancelled";
+  } catch (const Cancelled& c) {
+    const std::string what = c.what();
+    EXPECT_EQ(c.evaluations, 3);
+    EXPECT_NE(what.find("cancelled inside an evaluation, after the static preload at x = {"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("3 evaluation(s) completed"), std::string::npos) << what;
+  }
+  EXPECT_EQ(calls, 4);
+}
+
 TEST(DriverErrors, EvaluatorExceptionBecomesEvaluationErrorNamingTheAngle) {
   auto eval = stht_only("diverging-fe", [](const std::vector<double>& x) {
     if (x[0] > 30.0) throw std::runtime_error("Newton iteration diverged");

@@ -146,3 +146,37 @@ TEST(BlockLanczos, FallbackToSpectraIsReported) {
   EXPECT_EQ(r.eigensolver.rfind("lanczos (block Lanczos: ", 0), 0u) << r.eigensolver;
   for (int j = 0; j < 6; ++j) EXPECT_LT(std::abs(r.eigenvalues[j]), 1e-8 * r.eigenvalues[6]);
 }
+
+// Cancellation: the check is polled at every block step, so block Lanczos stops at the step where it first
+// returns true; ModalAnalysis lets that Cancelled through (it is not a convergence failure, so Spectra
+// does not take over) and, polled before its factorisation, stops there when cancelled from the start.
+TEST(BlockLanczos, CancelCheckStopsAtTheNextBlockStep) {
+  const double k = 50.0, m = 0.01;
+  const Chains s = chains(400, 1, k, m);
+  const CholeskySolver solver = factorised(s.K, s.M, -1.0);
+  int polls = 0;
+  const BlockLanczosResult full =
+      block_lanczos(s.M, solver, -1.0, 20, {.block_size = 4, .cancelled = [&] { return ++polls < 0; }});
+  EXPECT_EQ(polls, full.steps);  // one poll per block step
+  ASSERT_GE(full.steps, 3);
+  polls = 0;
+  try {
+    block_lanczos(s.M, solver, -1.0, 20, {.block_size = 4, .cancelled = [&] { return ++polls == 3; }});
+    FAIL() << "expected Cancelled";
+  } catch (const Cancelled& e) {
+    EXPECT_EQ(polls, 3);
+    EXPECT_NE(std::string(e.what()).find("block Lanczos step 3"), std::string::npos) << e.what();
+  }
+
+  const Model model = spring_chain(300, 50.0, 0.01);
+  int modal_polls = 0;
+  const auto at = [&](int n) { return [&modal_polls, n] { return ++modal_polls == n; }; };
+  ModalAnalysis(model).solve({.count = 12, .cancelled = [&] { return ++modal_polls < 0; }});
+  const int total = modal_polls;
+  ASSERT_GE(total, 4);  // before, after K_G, the block steps, before the mode checks
+  for (const int n : {1, 2, total / 2, total}) {
+    modal_polls = 0;
+    EXPECT_THROW(ModalAnalysis(model).solve({.count = 12, .cancelled = at(n)}), Cancelled) << "poll " << n;
+    EXPECT_EQ(modal_polls, n);
+  }
+}

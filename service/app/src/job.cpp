@@ -38,7 +38,7 @@ optimizer::ProgressFn progress_of(const ProgressFn& progress) {
 SweepResult run_sweep(const JobSpec& spec, double step_deg, const ProgressFn& progress,
                       const std::atomic<bool>* cancel) {
   validate(spec);
-  ModelEvaluator evaluator(spec);
+  ModelEvaluator evaluator(spec, cancel);
   optimizer::Objective objective(optimizer::Weights{spec.weight_stht, spec.weight_pressure},
                                  optimizer::DiscSelection{spec.disc});
   optimizer::SweepOptions options;
@@ -71,7 +71,7 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::at
   validate(spec);
   const auto t0 = std::chrono::steady_clock::now();
 
-  ModelEvaluator evaluator(spec);
+  ModelEvaluator evaluator(spec, cancel);
   optimizer::Objective objective(optimizer::Weights{spec.weight_stht, spec.weight_pressure},
                                  optimizer::DiscSelection{spec.disc});
   optimizer::OptimizeOptions options;

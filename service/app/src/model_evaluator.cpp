@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "seatpan/optimizer/errors.hpp"
 #include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/lumped_models.hpp"
 
@@ -29,8 +30,9 @@ spine::SpineModel build_model(const JobSpec& spec, double angle_deg) {
 
 spine::SpineModel build_model(const JobSpec& spec) { return build_model(spec, spec.angle_deg); }
 
-spine::EvaluationOptions evaluation_options(const Excitation& e) {
+spine::EvaluationOptions evaluation_options(const Excitation& e, const std::atomic<bool>* cancel) {
   spine::EvaluationOptions o;
+  if (cancel) o.cancelled = [cancel] { return cancel->load(std::memory_order_relaxed); };
   o.rms_g = e.rms_g;
   o.fmin_hz = e.fmin_hz;
   o.fmax_hz = e.fmax_hz;
@@ -53,13 +55,21 @@ optimizer::Metrics to_metrics(const spine::EvaluationResult& r) {
   return m;
 }
 
-ModelEvaluator::ModelEvaluator(JobSpec spec) : spec_(std::move(spec)) {}
+ModelEvaluator::ModelEvaluator(JobSpec spec, const std::atomic<bool>* cancel)
+    : spec_(std::move(spec)), cancel_(cancel) {}
 
 optimizer::Metrics ModelEvaluator::evaluate(const optimizer::DesignPoint& point) {
   const double angle = point.angle_deg();
   ++solves_;
-  const auto model = build_model(spec_, angle);
-  return to_metrics(spine::evaluate(model, evaluation_options(spec_.excitation)));
+  const auto options = evaluation_options(spec_.excitation, cancel_);
+  try {
+    fe::throw_if_cancelled(options.cancelled, "before the model build");
+    const auto model = build_model(spec_, angle);
+    fe::throw_if_cancelled(options.cancelled, "after the model build");
+    return to_metrics(spine::evaluate(model, options));
+  } catch (const fe::Cancelled& e) {
+    throw optimizer::Cancelled(e.what(), 0);  // the session counts the evaluations
+  }
 }
 
 std::string ModelEvaluator::name() const {

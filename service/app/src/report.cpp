@@ -12,15 +12,23 @@ ReportData run_report(const JobSpec& spec, double step_deg, int mode_shapes, con
     if (progress) progress(Progress{0, 0, 0.0, 0.0, name});
   };
   phase("stht");
-  ReportData d{build_model(spec, 0.0), {}, {}, step_deg, {}, {}};
-  d.stht = spine::evaluate(d.model, evaluation_options(spec.excitation));
-  d.angles = run_sweep(spec, step_deg, progress, cancel);
-  if (mode_shapes > 0) {
-    phase("modes");
-    d.prestress = fe::static_analysis(d.model.model);
-    d.modes = fe::ModalAnalysis(d.model.model).solve(fe::ModalOptions{.count = mode_shapes}, &d.prestress);
+  const auto options = evaluation_options(spec.excitation, cancel);
+  try {
+    ReportData d{build_model(spec, 0.0), {}, {}, step_deg, {}, {}};
+    d.stht = spine::evaluate(d.model, options);
+    d.angles = run_sweep(spec, step_deg, progress, cancel);
+    if (mode_shapes > 0) {
+      phase("modes");
+      d.prestress = fe::static_analysis(d.model.model);
+      fe::throw_if_cancelled(options.cancelled, "after the mode shapes' static preload");
+      d.modes =
+          fe::ModalAnalysis(d.model.model)
+              .solve(fe::ModalOptions{.count = mode_shapes, .cancelled = options.cancelled}, &d.prestress);
+    }
+    return d;
+  } catch (const fe::Cancelled& e) {
+    throw JobCancelled(e.what());
   }
-  return d;
 }
 
 }  // namespace seatpan::app

@@ -23,6 +23,11 @@ namespace seatpan::dds {
 
 namespace {
 
+// On stop, the last part of --grace that is left to the cancellation of running jobs: the longest gap
+// between two cancellation polls of an evaluation (the system assembly, 0.4 s on the default mesh) with
+// room for a loaded machine, and the acknowledgement of the results.
+constexpr double kCancelAllowanceS = 1.0;
+
 std::string default_service_id() {
   std::array<char, 64> host{};
   if (gethostname(host.data(), host.size() - 1) != 0) host = {'h', 'o', 's', 't'};
@@ -640,17 +645,26 @@ void Service::shut_down() {
     std::lock_guard lock(mutex_);
     in_flight_.erase({job->client_id, job->request_id});
   }
-  const auto grace_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(config_.grace_s));
-  while (running_ > 0 && Clock::now() < grace_end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // Running jobs may finish until the last second of the grace period; then they are cancelled, which
+  // reaches inside an evaluation at its next analysis step (a fraction of a second on the default mesh),
+  // so that the CANCELLED results are out and the service has exited within --grace.
+  const auto seconds = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  const auto grace_end = Clock::now() + seconds(config_.grace_s);
+  const auto cancel_at = grace_end - seconds(std::min(kCancelAllowanceS, config_.grace_s));
+  while (running_ > 0 && Clock::now() < cancel_at) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   {
     std::lock_guard lock(mutex_);
     for (auto& [id, job] : in_flight_) cancel_job(*job, CancelReason::stopping);
   }
   for (auto& w : workers_) w.join();
   workers_.clear();
-  // Results must reach the clients before the writer (and its history) goes away.
-  if (dds_wait_for_acks(result_writer_.get(), DDS_SECS(3)) < 0) log_event("warn", "result.acks_timeout");
+  // Results must reach the clients before the writer (and its history) goes away: within what is left of
+  // the grace period, but at least 1 s (a live client acknowledges in milliseconds) and at most 3 s.
+  const double ack_s = std::clamp(std::chrono::duration<double>(grace_end - Clock::now()).count(), 1.0, 3.0);
+  if (dds_wait_for_acks(result_writer_.get(), static_cast<dds_duration_t>(ack_s * 1e9)) < 0)
+    log_event("warn", "result.acks_timeout");
   seatpan_ServiceStatus key{};
   copy_bounded(key.service_id, config_.service_id, "service_id");
   publish_status("stopped");

@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   cli.add_option("--request-timeout", config.request_timeout_s,
                  "seconds from receipt to result, else TIMEOUT")
       ->check(dds::kPositiveSeconds);
-  cli.add_option("--grace", config.grace_s, "on SIGTERM, seconds running jobs may finish before cancellation")
+  cli.add_option(
+         "--grace", config.grace_s,
+         "on SIGTERM, exit within S seconds: running jobs may finish until the last one, then are cancelled")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--store", config.store_path, "SQLite file of stored results")->capture_default_str();
   cli.add_option("--store-max-rows", config.store_max_rows,

@@ -64,10 +64,12 @@ class HarmonicRunner {
   HarmonicRunner(const detail::PrestressedModes& pm, const fe::HarmonicOptions& base, bool direct)
       : pm_(pm), analysis_(pm.system), base_(base), direct_(direct) {
     if (!direct_) modal_.emplace(analysis_.prepare_modal(pm_.modal, base_));
+    fe::throw_if_cancelled(pm_.cancelled, "after the harmonic set-up");
   }
 
   // supported_mass_kg: where to put the f -> 0 limit of the apparent mass (fe::HarmonicResult).
   std::vector<Sample> run(const std::vector<double>& f, double* supported_mass_kg = nullptr) const {
+    fe::throw_if_cancelled(pm_.cancelled, "in the harmonic sweep");
     auto o = base_;
     o.frequencies_hz = f;
     const auto r = direct_ ? analysis_.solve_direct(o, pm_.prestress()) : modal_->solve(f);
@@ -174,7 +176,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   // The optional viscera column adds two in-plane dofs per node, all of their modes below 40 Hz.
   int count = std::max(options.modes, 24) + 2 * static_cast<int>(model.viscera_nodes.size());
   auto pm = detail::prestressed_modes(model, count, options.geometric_stiffness, options.eigensolver,
-                                      options.symmetric_half);
+                                      options.symmetric_half, options.cancelled);
   while (!pm.modal.frequencies_hz.empty() && pm.modal.frequencies_hz.back() < cutoff_hz &&
          static_cast<std::size_t>(count) < pm.system->size()) {
     count *= 2;
@@ -184,6 +186,7 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
   res.prestressed = pm.prestressed;
   res.dofs = pm.system->size();
   res.symmetric_half = pm.symmetric_half;
+  fe::throw_if_cancelled(options.cancelled, "after the modal analysis");
   res.modes = detail::mode_table(pm.modal, pm.mass_factor());
   if (res.modes.size() > static_cast<std::size_t>(options.modes))
     res.modes.resize(static_cast<std::size_t>(options.modes));
@@ -295,6 +298,8 @@ EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& opti
     res.discs.push_back(p);
   }
   res.timing.pressure_s = seconds_since(t1);
+  // The last poll: a result finished after the stop was asked for is not handed out either.
+  fe::throw_if_cancelled(options.cancelled, "after the disc pressures");
   if (pm.modal.solver) {
     const auto& st = pm.modal.solver->stats();
     res.timing.factorisations = st.factorisations;

@@ -23,12 +23,13 @@ struct PrestressedModes {
   bool prestressed = false;  // K_G(preload) is part of the modal stiffness
   fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos;  // for solve_modes
   double system_s = 0.0, static_s = 0.0, modal_s = 0.0;          // wall time of the three steps
+  fe::CancelCheck cancelled;  // polled between the steps and in the modal analysis (also by solve_modes)
   const fe::StaticResult* prestress() const { return prestressed ? &*preload : nullptr; }
 };
 
 PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
                                    fe::Eigensolver eigensolver = fe::Eigensolver::block_lanczos,
-                                   bool symmetric_half = true);
+                                   bool symmetric_half = true, fe::CancelCheck cancelled = {});
 // The modal step again with another mode count, on the same system, preload and solver (a null solver:
 // ModalAnalysis makes its own). modal_s accumulates.
 void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySolver> solver);

@@ -19,11 +19,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geometric_stiffness,
-                                   fe::Eigensolver eigensolver, bool symmetric_half) {
+                                   fe::Eigensolver eigensolver, bool symmetric_half,
+                                   fe::CancelCheck cancelled) {
   if (count < 1)
     throw std::invalid_argument(fmt::format("evaluation: mode count {} must be at least 1", count));
   PrestressedModes out;
   out.eigensolver = eigensolver;
+  out.cancelled = std::move(cancelled);
+  fe::throw_if_cancelled(out.cancelled, "before the system assembly");
   auto t0 = std::chrono::steady_clock::now();
   // The spine is its own mirror image about the sagittal plane, and so are gravity and the seat motion:
   // the half y >= 0 gives the same response (fe::symmetric_half checks the mesh; not for an asymmetric
@@ -39,6 +42,7 @@ PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geom
   }
   out.system = std::make_shared<const fe::System>(*out.model);
   out.system_s = seconds_since(t0);
+  fe::throw_if_cancelled(out.cancelled, "after the system assembly");
   // One solver for the whole pipeline: K (static) and K + K_G - σM (shift-invert) live on one pattern, so
   // they share one symbolic analysis and one factor allocation; the harmonic residual correction reuses
   // the shift-invert factor (through ModalResult::solver) by iterative refinement.
@@ -49,6 +53,7 @@ PrestressedModes prestressed_modes(const SpineModel& model, int count, bool geom
   if (model.model.gravity.squaredNorm() > 0.0)
     out.preload = fe::static_analysis(*out.system, {.reactions = false}, solver.get());
   out.static_s = seconds_since(t0);
+  fe::throw_if_cancelled(out.cancelled, "after the static preload");
   out.prestressed = out.preload.has_value() && geometric_stiffness;
   solve_modes(out, count, std::move(solver));
   return out;
@@ -62,6 +67,7 @@ void solve_modes(PrestressedModes& pm, int count, std::shared_ptr<fe::CholeskySo
   mo.count = std::min<int>(count, static_cast<int>(pm.system->size()));
   mo.eigensolver = pm.eigensolver;
   mo.shapes = false;  // the pipeline works on the independent dofs
+  mo.cancelled = pm.cancelled;
   const auto t0 = std::chrono::steady_clock::now();
   pm.modal = fe::ModalAnalysis(pm.system).solve(mo, pm.prestress(), std::move(solver));
   pm.modal_s += seconds_since(t0);

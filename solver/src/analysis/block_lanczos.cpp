@@ -256,6 +256,9 @@ BlockLanczosResult block_lanczos(const SparseMatrix& M, const CholeskySolver& so
   Eigen::Index k = 0;  // basis columns whose image under Op is in H
   BlockLanczosResult out;
   for (int step = 1;; ++step) {
+    if (options.cancelled && options.cancelled())
+      throw Cancelled(
+          fmt::format("cancelled inside an evaluation, in the modal analysis (block Lanczos step {})", step));
     const Eigen::Index bj = basis.V.back().cols();
     Expansion e = expand(solver.solve(basis.MV.back()), basis, M, true);  // Op V_j = (K - σM)⁻¹ M V_j
     H.block(0, k, k + bj, bj) = e.C;

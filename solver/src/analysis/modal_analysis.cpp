@@ -148,7 +148,8 @@ Eigenpairs lanczos_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Chol
 Eigenpairs block_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, CholeskySolver& solver,
                             const ModalOptions& o, int nev) {
   factorize_shifted(K, M, o.shift, solver);
-  auto r = block_lanczos(M, solver, o.shift, nev, {.block_size = o.block_size, .tolerance = o.tolerance});
+  auto r = block_lanczos(M, solver, o.shift, nev,
+                         {.block_size = o.block_size, .tolerance = o.tolerance, .cancelled = o.cancelled});
   return {std::move(r.values), std::move(r.vectors)};
 }
 
@@ -224,7 +225,9 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
   const auto n = static_cast<Eigen::Index>(system.size());
   if (n == 0) throw SingularModelError("modal analysis: the model has no free dofs");
 
+  throw_if_cancelled(options.cancelled, "before the modal analysis");
   auto K = std::make_shared<const SparseMatrix>(effective_stiffness(system, prestress));
+  throw_if_cancelled(options.cancelled, "in the modal analysis (after the geometric stiffness)");
   const SparseMatrix& M = system.M();
   const int count = static_cast<int>(std::min<Eigen::Index>(options.count, n));
   const int wanted = count + std::max(options.extra, 0);
@@ -237,6 +240,7 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
   r.prestressed = prestress != nullptr;
   r.stiffness = K;
   const auto finish = [&](Eigenpairs pairs, std::string eigensolver) {
+    throw_if_cancelled(options.cancelled, "in the modal analysis (before the mode checks)");
     const auto m = std::min<Eigen::Index>(count, pairs.values.size());
     r.eigenvalues = pairs.values.head(m);
     r.modes = pairs.vectors.leftCols(m);
@@ -256,6 +260,8 @@ ModalResult ModalAnalysis::solve(const ModalOptions& options, const StaticResult
       finish(block_eigenpairs(*K, M, *solver, options, wanted), "block-lanczos");
     } catch (const SingularModelError&) {
       throw;
+    } catch (const Cancelled&) {
+      throw;  // not a convergence failure either
     } catch (const std::runtime_error& e) {
       finish(lanczos_eigenpairs(*K, M, *solver, options, wanted, options.shift),
              std::string("lanczos (block Lanczos: ") + e.what() + ")");

@@ -7,8 +7,9 @@
 
 namespace seatpan::optimizer {
 
-// The caller's cancel flag became true. Thrown between evaluations (an FE solve is never interrupted),
-// after NLopt has been force-stopped.
+// The caller's cancel flag became true. Thrown between evaluations, after NLopt has been force-stopped;
+// an evaluator that polls the flag itself may throw it from inside an evaluation, which the session
+// passes on as a cancellation (not an EvaluationError) naming the point.
 struct Cancelled : std::runtime_error {
   Cancelled(const std::string& what, int evaluations_done)
       : std::runtime_error(what), evaluations(evaluations_done) {}

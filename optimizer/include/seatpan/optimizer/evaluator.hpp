@@ -39,7 +39,7 @@ class Evaluator {
  public:
   virtual ~Evaluator() = default;
   // Must be deterministic: the same point gives the same metrics. May throw; the driver turns an
-  // exception into a clear error result.
+  // exception into a clear error result, except Cancelled (errors.hpp), which stays a cancellation.
   virtual Metrics evaluate(const DesignPoint& point) = 0;
   virtual std::string name() const = 0;  // "fe/default/m50", "lumped7", ...
 };

@@ -95,7 +95,8 @@ struct Progress {
 using ProgressFn = std::function<void(const Progress&)>;
 
 // Throws std::invalid_argument (message names the field) for a bad spec; std::runtime_error for a solver
-// failure; JobCancelled when `cancel` became true.
+// failure; JobCancelled when `cancel` became true: between evaluations, and inside an FE evaluation at its
+// next step (spine::EvaluationOptions::cancelled; the message says where it stopped).
 struct JobCancelled : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -30,7 +30,7 @@ struct ServiceConfig {
   int workers = 1;
   std::size_t max_queue = 16;      // jobs waiting for a worker; beyond that a request is answered BUSY
   double request_timeout_s = 600;  // from receipt to result; beyond that the job is cancelled: TIMEOUT
-  double grace_s = 5;              // on stop, running jobs may finish this long before being cancelled
+  double grace_s = 5;              // on stop, exit within this; running jobs may run until its last second
   double result_ttl_s = 600;       // a client's result/progress instance is unregistered after this idle time
   std::size_t max_clients = 256;   // client ids with live result instances (the longest idle makes room)
   std::size_t max_ids_per_writer = 16;  // client ids one request writer may use (WriterIdLimit)

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "seatpan/fe/assembler.hpp"
+#include "seatpan/fe/cancellation.hpp"
 
 namespace seatpan::fe {
 
@@ -28,6 +29,8 @@ struct BlockLanczosOptions {
   double tolerance = 1e-10;
   // Largest basis (columns) before giving up; 0: min(n, max(8 nev, nev + 16 block_size)).
   int max_basis = 0;
+  // Polled before every block step (a block solve with the factor): Cancelled when it returns true.
+  CancelCheck cancelled;
 };
 
 struct BlockLanczosResult {
@@ -39,7 +42,8 @@ struct BlockLanczosResult {
 
 // `solver` holds the factor of K - sigma·M (sigma below the lowest eigenvalue). Deterministic: the start
 // block comes from a fixed-seed generator. Throws std::invalid_argument for nev < 1 or nev > n, or a bad
-// option; std::runtime_error when the basis cap is reached before nev pairs converge.
+// option; std::runtime_error when the basis cap is reached before nev pairs converge; Cancelled when
+// options.cancelled returns true.
 BlockLanczosResult block_lanczos(const SparseMatrix& M, const CholeskySolver& solver, double sigma, int nev,
                                  const BlockLanczosOptions& options = {});
 

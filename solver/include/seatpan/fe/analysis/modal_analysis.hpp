@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seatpan/fe/analysis/static_analysis.hpp"
+#include "seatpan/fe/cancellation.hpp"
 #include "seatpan/fe/system.hpp"
 
 namespace seatpan::fe {
@@ -34,6 +35,9 @@ struct ModalOptions {
   // Fill ModalResult::shapes (every node's translations per mode, for output). A pipeline that works on
   // the independent dofs (`modes`) skips it: 0.1 s of expansions at the default spine.
   bool shapes = true;
+  // Polled before the factorisation, at every block Lanczos step and before the mode checks: Cancelled
+  // when it returns true (Spectra's Lanczos, the fallback, is polled only before and after).
+  CancelCheck cancelled;
 };
 
 struct ModalResult {
@@ -64,7 +68,8 @@ class ModalAnalysis {
 
   // prestress: a static state whose geometric stiffness is added (K + K_G). Throws
   // SingularModelError "prestress unstable (buckling)" when K + K_G - σM cannot be factorised or a
-  // clearly negative eigenvalue appears; std::runtime_error when Lanczos does not converge.
+  // clearly negative eigenvalue appears; std::runtime_error when Lanczos does not converge; Cancelled when
+  // options.cancelled returns true.
   // solver: factorised in place of a new one (e.g. the one the static preload used: the symbolic
   // analysis of the shared pattern and the factor's memory are reused); ends up in ModalResult::solver.
   ModalResult solve(const ModalOptions& options = {}, const StaticResult* prestress = nullptr,

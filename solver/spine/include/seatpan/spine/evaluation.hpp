@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "seatpan/fe/analysis/modal_analysis.hpp"
+#include "seatpan/fe/cancellation.hpp"
 #include "seatpan/spine/seat.hpp"
 #include "seatpan/spine/spine_model.hpp"
 
@@ -52,6 +53,11 @@ struct EvaluationOptions {
   // EvaluationResult::symmetric_half says which. false: always the whole model (the reference the tests
   // compare with).
   bool symmetric_half = true;
+  // Polled between the steps (system assembly, static preload, modal analysis, harmonic set-up, each
+  // harmonic solve of the sweep and the peak refinement, pressures) and at every block Lanczos step:
+  // evaluate() throws fe::Cancelled as soon as it returns true, so that a stopping service or Ctrl-C does
+  // not wait for the whole evaluation (seconds on the default mesh). Empty: never cancelled.
+  fe::CancelCheck cancelled;
 };
 
 struct DiscPressure {
@@ -126,6 +132,7 @@ std::vector<double> frequency_grid(double fmin_hz, double fmax_hz, int points,
 // The modal damping ratio from solver/spine/data/damping.json.
 double default_damping_ratio();
 
+// Throws fe::Cancelled when options.cancelled returns true (nothing is returned then).
 EvaluationResult evaluate(const SpineModel& model, const EvaluationOptions& options);
 // Modal analysis only (for `seatpan modes`): prestressed by the same gravity preload. *dofs: the free dofs
 // solved; *solved_half: whether that was the symmetric half (EvaluationOptions::symmetric_half).
