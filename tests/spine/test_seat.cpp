@@ -274,7 +274,7 @@ TEST(Seat, InvalidSeatInputsNameTheField) {
 
 // seat.json as outside input (tests/fuzz/fuzz_seat.cpp): the shipped file loads; a number beyond double
 // (1e400: nlohmann's out_of_range at parse time, which escaped the loader as a json exception) and a
-// wrong type are a std::runtime_error naming the file (corpus/fuzz_seat/huge_number).
+// wrong type are a std::runtime_error naming the file (corpus/fuzz_seat/regress_number_out_of_range).
 TEST(SeatData, BadFilesAreRefusedNamingTheFile) {
   const std::string shipped = data_directory() + "/seat.json";
   EXPECT_FALSE(load_seat_data(shipped).backrest.levels.empty());
