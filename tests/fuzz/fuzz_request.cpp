@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "seatpan/app/job_json.hpp"
 #include "seatpan/dds/request_spec.hpp"
 
 namespace {
@@ -79,8 +80,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   in.text(r.algorithm, {"default", "LN_COBYLA", "GN_DIRECT_L", "LD_MMA"});
   r.xtol_deg = in.number(0.1);
   r.maxeval = in.byte() < 128 ? in.raw<std::uint32_t>() : in.byte();
-  in.text(r.seat_contact, {"rigid", "tissue", ""});
+  in.text(r.seat_contact, {"rigid", "tissue", "cushion", ""});
   in.text(r.calibration, {"none", "seated", ""});
+  // The seat's optional numbers: a has_ flag (any byte: the wire's boolean may hold any value a local
+  // writer puts there) and the value.
+  r.has_back_angle_deg = in.byte() & 1;
+  r.back_angle_deg = in.byte() < 128 ? 0.0 : in.number(20.0);
+  r.lumbar_support_mm = in.byte() < 128 ? 0.0 : in.number(10.0);
+  r.has_cushion_stiffness_n_per_mm3 = in.byte() & 1;
+  r.cushion_stiffness_n_per_mm3 = in.byte() < 128 ? 0.0 : in.number(1e-4);
+  r.has_cushion_damping_n_s_per_mm3 = in.byte() & 1;
+  r.cushion_damping_n_s_per_mm3 = in.byte() < 128 ? 0.0 : in.number(1e-6);
+  r.has_spine_share = in.byte() & 1;
+  r.spine_share = in.byte() < 128 ? 0.0 : in.number(0.33);
 
   seatpan::dds::RequestPolicy policy;
   if (in.byte() & 1) policy.allowed_meshes = {"coarse"};
@@ -96,6 +108,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     seatpan::dds::fill_request(again, spec, "host:1234", "req-1", r.seq);
     const auto back = seatpan::dds::spec_from_request(again, policy);
     if (seatpan::dds::content_key(back) != seatpan::dds::content_key(spec)) __builtin_trap();
+    // Every field, not only those of the key: the job's JSON form (the schema's rows) is the same.
+    if (seatpan::app::to_json(back) != seatpan::app::to_json(spec)) __builtin_trap();
   } catch (...) {
     __builtin_trap();
   }
