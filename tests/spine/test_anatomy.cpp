@@ -105,6 +105,9 @@ TEST(Anatomy, WrongTypesAndOutOfRangeIntegersAreRefusedNamingTheFile) {
   j = good;
   j["mesh_levels"]["coarse"]["rings"] = -4294967296LL;
   expect_error(j, "mesh_levels.coarse.rings");
+  // Beyond long long: get<long long>() gave -1 ("must be >= 1, got -1"); refused as the number written.
+  j["mesh_levels"]["coarse"]["rings"] = 18446744073709551615ULL;
+  expect_error(j, "is too large (18446744073709551615)");
   // A number beyond double is nlohmann's out_of_range at parse time, not a parse_error.
   std::string text = good.dump();
   text.replace(text.find("\"stature_m\":") + 12, 0, "1e400,\"x\":");
