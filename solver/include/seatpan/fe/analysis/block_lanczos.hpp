@@ -30,7 +30,7 @@ struct BlockLanczosOptions {
   // Largest basis (columns) before giving up; 0: min(n, max(8 nev, nev + 16 block_size)).
   int max_basis = 0;
   // Polled before every block step (a block solve with the factor): Cancelled when it returns true.
-  CancelCheck cancelled;
+  CancelCheck cancelled{};
 };
 
 struct BlockLanczosResult {

@@ -37,7 +37,7 @@ struct ModalOptions {
   bool shapes = true;
   // Polled before the factorisation, at every block Lanczos step and before the mode checks: Cancelled
   // when it returns true (Spectra's Lanczos, the fallback, is polled only before and after).
-  CancelCheck cancelled;
+  CancelCheck cancelled{};
 };
 
 struct ModalResult {

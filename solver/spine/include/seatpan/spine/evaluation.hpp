@@ -57,7 +57,7 @@ struct EvaluationOptions {
   // harmonic solve of the sweep and the peak refinement, pressures) and at every block Lanczos step:
   // evaluate() throws fe::Cancelled as soon as it returns true, so that a stopping service or Ctrl-C does
   // not wait for the whole evaluation (seconds on the default mesh). Empty: never cancelled.
-  fe::CancelCheck cancelled;
+  fe::CancelCheck cancelled{};
 };
 
 struct DiscPressure {
