@@ -11,6 +11,7 @@
 #include "seatpan/app/job.hpp"
 #include "seatpan/dds/log.hpp"
 #include "seatpan/dds/service.hpp"
+#include "seatpan/dds/service_config.hpp"
 #include "seatpan/fe/process_policy.hpp"
 
 namespace {
@@ -47,7 +48,9 @@ int main(int argc, char** argv) {
   dds::ServiceConfig config;
   config.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.max_queue = 64;
+  config.store_path = dds::default_store_path();
   std::string meshes = "coarse,default,fine";
+  dds::ServiceFlags flags;
   cli.add_option("--domain", domain, "DDS domain id (default: $SEATPAN_DOMAIN, else Cyclone's default)");
   cli.add_option("--workers", config.workers, "worker threads (default: number of cores)")
       ->check(CLI::Range(1, 256));
@@ -83,10 +86,15 @@ int main(int argc, char** argv) {
   cli.add_option("--job-delay", config.job_delay_s,
                  "fault injection for tests: cancellable pause per job, seconds")
       ->check(CLI::NonNegativeNumber);
+  // --security, --identity, --log-level; then every flag also reads SEATPAN_<FLAG> (service_config.hpp).
+  dds::add_config_options(cli, flags);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : 2;  // a usage error exits 2, as `seatpan` and `seatpan-request`
+    const int rc = cli.exit(e);
+    if (const auto origin = dds::environment_origin(cli, e); !origin.empty())
+      std::cerr << "seatpan-service: that value came from the environment: " << origin << "\n";
+    return rc == 0 ? 0 : 2;  // a usage error exits 2, as `seatpan` and `seatpan-request`
   }
 
   // Signals are taken synchronously by one thread (sigwait) instead of an async handler: stop() locks and
@@ -109,6 +117,7 @@ int main(int argc, char** argv) {
   try {
     config.policy.allowed_meshes = split_meshes(meshes);
     config.domain = dds::resolve_domain(domain);
+    dds::apply_config(cli, flags, config);  // logs every effective setting and its origin
     dds::Service service(
         config, [](const app::JobSpec& spec, const app::ProgressFn& progress,
                    const std::atomic<bool>* cancel) { return app::run_job(spec, progress, cancel); });

@@ -110,7 +110,9 @@ std::string run_local(const std::string& job_json, const py::object& progress) {
 // One DDS participant for the seatpan package; a mutex keeps Python threads from sharing it at once.
 class Link {
  public:
-  Link(std::optional<int> domain, const std::string& client_id) : link_(domain, client_id) {}
+  Link(std::optional<int> domain, const std::string& client_id, std::optional<std::string> security,
+       std::optional<std::string> identity)
+      : link_(domain, client_id, std::move(security), std::move(identity)) {}
 
   std::optional<int> domain() const {
     return link_.domain() < 0 ? std::nullopt : std::optional<int>(link_.domain());
@@ -177,8 +179,10 @@ PYBIND11_MODULE(_native, m) {
   m.def("run_local", &run_local, py::arg("job_json"), py::arg("progress") = py::none(),
         "Runs a job in this process; returns the answer as JSON text. Ctrl-C cancels it.");
   py::class_<Link>(m, "ServiceLink")
-      .def(py::init<std::optional<int>, const std::string&>(), py::arg("domain") = py::none(),
-           py::arg("client_id") = "")
+      .def(py::init<std::optional<int>, const std::string&, std::optional<std::string>,
+                    std::optional<std::string>>(),
+           py::arg("domain") = py::none(), py::arg("client_id") = "", py::arg("security") = py::none(),
+           py::arg("identity") = py::none())
       .def_property_readonly("domain", &Link::domain)
       .def_property_readonly("client_id", &Link::client_id)
       .def("wait_for_service", &Link::wait_for_service, py::arg("timeout_s"))

@@ -20,6 +20,7 @@
 #include "seatpan/app/job.hpp"
 #include "seatpan/dds/answer.hpp"
 #include "seatpan/dds/domain.hpp"
+#include "seatpan/dds/peer_watch.hpp"
 
 namespace seatpan::dds {
 
@@ -52,7 +53,9 @@ std::string default_client_id();
 
 class Client {
  public:
-  Client(dds_domainid_t domain, std::string client_id);
+  // With `security` (resolve_security), the participant authenticates with that profile's identity.
+  Client(dds_domainid_t domain, std::string client_id,
+         const std::optional<Security>& security = std::nullopt);
   // Not copyable or movable: the result and progress topics' filters point at client_id_.
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
@@ -122,6 +125,7 @@ class Client {
   Domain domain_;
   Entity request_writer_, result_reader_, progress_reader_, status_reader_;
   Entity waitset_, result_condition_, progress_condition_;
+  std::optional<PeerWatch> peers_;  // logs QoS conflicts and lost/rejected samples (JSON lines, stderr)
   std::map<std::string, Received> received_;        // own results not yet handed out
   std::map<std::string, std::size_t> seen_;         // how often a result arrived, by request id
   std::map<std::string, std::uint64_t> published_;  // seq of each request this Client published
