@@ -168,8 +168,9 @@ std::vector<const DesignVariableRow*> space_rows(const JobSpec& s) {
 // variables' values (the fixed ones are the job's own fields already).
 class DesignEvaluator final : public optimizer::Evaluator {
  public:
-  explicit DesignEvaluator(JobSpec spec)
+  DesignEvaluator(JobSpec spec, const std::atomic<bool>* cancel)
       : spec_(std::move(spec)),
+        cancel_(cancel),
         rows_(space_rows(spec_)),
         names_(split(spec_.vary, ',')),
         name_(ModelEvaluator(spec_).name()) {}
@@ -177,12 +178,15 @@ class DesignEvaluator final : public optimizer::Evaluator {
     JobSpec s = spec_;
     for (std::size_t i = 0; i < rows_.size(); ++i)
       if (is_varied(names_, rows_[i]->name)) rows_[i]->set(s, p.x.at(i));
-    return to_metrics(spine::evaluate(build_model(s, s.angle_deg), evaluation_options(s.excitation)));
+    // The 1-D search's evaluator at this design: the same model, comfort figures and cancellation.
+    const double angle = s.angle_deg;
+    return ModelEvaluator(std::move(s), cancel_).evaluate(optimizer::DesignPoint{{angle}});
   }
   std::string name() const override { return name_; }
 
  private:
   JobSpec spec_;
+  const std::atomic<bool>* cancel_;
   std::vector<const DesignVariableRow*> rows_;
   std::vector<std::string> names_;
   std::string name_;
@@ -301,9 +305,10 @@ JobResult run_design_job(const JobSpec& spec, const ProgressFn& progress, const 
   const optimizer::DesignSpace space = design_space(spec);
   const std::size_t angle = space.index("angle");
 
-  DesignEvaluator evaluator(spec);
-  optimizer::Objective objective(optimizer::Weights{spec.weight_stht, spec.weight_pressure},
-                                 optimizer::DiscSelection{spec.disc});
+  DesignEvaluator evaluator(spec, cancel);
+  optimizer::Objective objective(
+      optimizer::Weights{spec.weight_stht, spec.weight_pressure, spec.weight_head_aw, spec.weight_head_vdv},
+      optimizer::DiscSelection{spec.disc});
   optimizer::DesignOptions options;
   options.algorithm = spec.algorithm;
   options.maxeval_per_variable = spec.maxeval;
@@ -352,7 +357,9 @@ JobResult run_design_job(const JobSpec& spec, const ProgressFn& progress, const 
   for (const auto& e : r.evaluations)
     out.evaluations.push_back({e.x().at(angle), e.record.objective, value_or_nan(e.record.stht_peak),
                                value_or_nan(e.record.disc_pressure_max_mpa), e.record.disc_pressure_level,
-                               kNotComputed, kNotComputed, e.x()});
+                               value_or_nan(e.record.value.term(optimizer::StandardTerm::head_aw).value),
+                               value_or_nan(e.record.value.term(optimizer::StandardTerm::head_vdv).value),
+                               e.x()});
   // The 1-D driver locates the bands' edges; in n-D a band is only the bounding box of the points in it.
   if (r.one_dimensional)
     for (const auto& b : r.bands)

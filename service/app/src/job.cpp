@@ -61,7 +61,7 @@ optimizer::ProgressFn progress_of(const ProgressFn& progress) {
 SweepResult run_sweep(const JobSpec& spec, double step_deg, const ProgressFn& progress,
                       const std::atomic<bool>* cancel) {
   validate(spec);
-  ModelEvaluator evaluator(spec);
+  ModelEvaluator evaluator(spec, cancel);
   optimizer::Objective objective = objective_of(spec);
   optimizer::SweepOptions options;
   options.from_deg = spec.angle_min_deg;
@@ -96,7 +96,7 @@ JobResult run_job(const JobSpec& spec, const ProgressFn& progress, const std::at
   if (!spec.vary.empty()) return run_design_job(spec, progress, cancel);
   const auto t0 = std::chrono::steady_clock::now();
 
-  ModelEvaluator evaluator(spec);
+  ModelEvaluator evaluator(spec, cancel);
   optimizer::Objective objective = objective_of(spec);
   optimizer::OptimizeOptions options;
   options.lower = {spec.angle_min_deg};

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "seatpan/app/vibration.hpp"
+#include "seatpan/optimizer/errors.hpp"
 #include "seatpan/spine/anatomy.hpp"
 #include "seatpan/spine/lumped_models.hpp"
 
@@ -35,8 +36,9 @@ spine::SpineModel build_model(const JobSpec& spec, double angle_deg) {
 
 spine::SpineModel build_model(const JobSpec& spec) { return build_model(spec, spec.angle_deg); }
 
-spine::EvaluationOptions evaluation_options(const Excitation& e) {
+spine::EvaluationOptions evaluation_options(const Excitation& e, const std::atomic<bool>* cancel) {
   spine::EvaluationOptions o;
+  if (cancel) o.cancelled = [cancel] { return cancel->load(std::memory_order_relaxed); };
   o.rms_g = e.rms_g;
   o.fmin_hz = e.fmin_hz;
   o.fmax_hz = e.fmax_hz;
@@ -59,21 +61,29 @@ optimizer::Metrics to_metrics(const spine::EvaluationResult& r) {
   return m;
 }
 
-ModelEvaluator::ModelEvaluator(JobSpec spec) : spec_(std::move(spec)) {}
+ModelEvaluator::ModelEvaluator(JobSpec spec, const std::atomic<bool>* cancel)
+    : spec_(std::move(spec)), cancel_(cancel) {}
 
 optimizer::Metrics ModelEvaluator::evaluate(const optimizer::DesignPoint& point) {
   const double angle = point.angle_deg();
   ++solves_;
-  const auto model = build_model(spec_, angle);
-  const auto r = spine::evaluate(model, evaluation_options(spec_.excitation));
-  auto m = to_metrics(r);
-  if (comfort_weighted(spec_)) {
-    if (!vibration_) vibration_ = comfort_excitation(spec_);
-    const auto c = assess_comfort(r, *vibration_);
-    m.head_aw_ms2 = c.head.a_w_ms2;
-    m.head_vdv_ms175 = c.head.vdv_ms175;
+  const auto options = evaluation_options(spec_.excitation, cancel_);
+  try {
+    fe::throw_if_cancelled(options.cancelled, "before the model build");
+    const auto model = build_model(spec_, angle);
+    fe::throw_if_cancelled(options.cancelled, "after the model build");
+    const auto r = spine::evaluate(model, options);
+    auto m = to_metrics(r);
+    if (comfort_weighted(spec_)) {
+      if (!vibration_) vibration_ = comfort_excitation(spec_);
+      const auto c = assess_comfort(r, *vibration_);
+      m.head_aw_ms2 = c.head.a_w_ms2;
+      m.head_vdv_ms175 = c.head.vdv_ms175;
+    }
+    return m;
+  } catch (const fe::Cancelled& e) {
+    throw optimizer::Cancelled(e.what(), 0);  // the session counts the evaluations
   }
-  return m;
 }
 
 std::string ModelEvaluator::name() const {

@@ -75,8 +75,9 @@ LumpedMass AnatomyData::lumped_mass(const std::string& bone) const {
   return lm;
 }
 
-AnatomyData load_anatomy(const std::string& path) {
-  const json j = detail::read_json(path, "anatomy");
+namespace {
+
+AnatomyData parse_anatomy(const json& j, const std::string& path) {
   const Reader r{{path}};
   AnatomyData d;
 
@@ -261,6 +262,19 @@ AnatomyData load_anatomy(const std::string& path) {
   if (std::sqrt(d.nucleus_area_fraction) + d.nucleus_posterior_offset >= 0.95)
     r.fail("nucleus.posterior_offset", "puts the nucleus outside the annulus");
   return d;
+}
+
+}  // namespace
+
+AnatomyData load_anatomy(const std::string& path) {
+  const json j = detail::read_json(path, "anatomy");
+  // The rows of bones, joints, trunk masses and arm levels are read with nlohmann's typed accessors, which
+  // throw json::type_error for a wrong type: the documented answer is a runtime_error naming the file.
+  try {
+    return parse_anatomy(j, path);
+  } catch (const json::exception& e) {
+    throw std::runtime_error("anatomy: '" + path + "': a field has the wrong type: " + e.what());
+  }
 }
 
 const AnatomyData& default_anatomy() {

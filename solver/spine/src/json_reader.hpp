@@ -52,6 +52,10 @@ struct JsonReader {
   int integer(const nlohmann::json& j, const std::string& key, const std::string& path, int min) const {
     const nlohmann::json& v = at(j, key, path);
     if (!v.is_number_integer()) fail(path + key, "is not an integer");
+    // get<long long>() wraps an unsigned beyond it (18446744073709551615 -> -1, "must be >= 1, got -1").
+    if (v.is_number_unsigned() &&
+        v.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<int>::max()))
+      fail(path + key, fmt::format("is too large ({})", v.get<unsigned long long>()));
     const auto x = v.get<long long>();
     if (x < min) fail(path + key, fmt::format("must be >= {}, got {}", min, x));
     if (x > std::numeric_limits<int>::max()) fail(path + key, fmt::format("is too large ({})", x));
