@@ -75,9 +75,9 @@ void print_design(const app::JobResult& r, const app::JobSpec& s) {
 void register_optimize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "find the seat-pan angle minimising the weighted STHT + disc-pressure objective");
-  const auto c = add_job_options(
-      *cmd, {app::Group::model, app::Group::seat, app::Group::range, app::Group::weights,
-             app::Group::excitation, app::Group::vibration, app::Group::search, app::Group::design, app::Group::angle});
+  const auto c = add_job_options(*cmd, {app::Group::model, app::Group::seat, app::Group::range,
+                                        app::Group::weights, app::Group::excitation, app::Group::vibration,
+                                        app::Group::search, app::Group::design, app::Group::angle});
   auto csv = std::make_shared<bool>(false);
   cmd->add_flag("--csv", *csv,
                 "print CSV: the evaluated designs (with --pareto: the Pareto front) instead of the summary")

@@ -94,7 +94,9 @@ TEST(DesignJob, ResultJsonRoundTrip) {
   r.pareto_terms = {"pressure", "stht"};
   r.pareto = {{{10.0}, 0.4, 1.5, "min pressure"}, {{14.0}, 0.45, 1.45, "min stht"}};
   r.pareto_removed = {{{9.0}, 0.4, 1.6, "weights 0.5, 0.5"}};
-  r.evaluations = {{12.5, 2.1, 1.4, 0.4, "L4-L5", {12.5}}};
+  Evaluation e{12.5, 2.1, 1.4, 0.4, "L4-L5"};
+  e.design = {12.5};  // by name: the comfort figures stand between the level and the design point
+  r.evaluations = {e};
   const auto j = to_json(r);
   EXPECT_EQ(j.at("design").at("angle_deg"), 12.5);
   EXPECT_EQ(j.at("pareto").at(1).at("terms").at("stht"), 1.45);

@@ -90,7 +90,7 @@ struct Evaluation {
   std::string disc_pressure_level;  // the worst of the selected discs ("" for a lumped model)
   // ISO 2631-1 figures at the head; NaN when no comfort term is weighted (then they are not computed).
   double head_aw_ms2 = kNotComputed, head_vdv_ms175 = kNotComputed;
-  std::vector<double> design{};     // n-variable search: the point, in JobResult::design's order
+  std::vector<double> design{};  // n-variable search: the point, in JobResult::design's order
 };
 
 // One design variable of an n-variable search (JobSpec::vary): where the optimum put it.

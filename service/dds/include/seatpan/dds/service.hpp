@@ -161,7 +161,7 @@ class Service {
   Domain domain_;
   Entity request_reader_, result_writer_, progress_writer_, status_writer_;
   Entity waitset_, read_condition_, stop_condition_;
-  std::optional<PeerWatch> peer_watch_; // logs QoS conflicts, lost/rejected samples and matches (I/O thread)
+  std::optional<PeerWatch> peer_watch_;  // logs QoS conflicts, lost/rejected samples and matches (I/O thread)
   Entity status_reader_, peer_result_reader_, peer_progress_reader_;  // pool only
   BoundedQueue<JobPtr> queue_;
   std::vector<std::thread> workers_;
