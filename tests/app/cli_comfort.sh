@@ -3,41 +3,7 @@
 # row, the human-readable table, and the refusals of bad excitations with exit code 2 and FILE:LINE.
 set -uo pipefail
 seatpan="$1"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-
-check_json() {  # name, jq filter that must be true, command...
-  local name="$1" filter="$2"
-  shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [[ $rc != 0 ]]; then
-    echo "FAIL $name: exit code $rc ($(tail -2 "$tmp/err"))"
-    fail=$((fail + 1))
-    return
-  fi
-  if jq -e "$filter" "$tmp/out" >/dev/null 2>&1 && [[ $(jq -s length "$tmp/out") == 1 ]]; then
-    pass=$((pass + 1))
-  else
-    echo "FAIL $name: '$filter' is not true of: $(head -c 600 "$tmp/out")"
-    fail=$((fail + 1))
-  fi
-}
-
-check_error() {  # name, expected exit code, stderr substring, command...
-  local name="$1" code="$2" text="$3"
-  shift 3
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [[ $rc == "$code" && ! -s "$tmp/out" ]] && grep -q -- "$text" "$tmp/err"; then
-    pass=$((pass + 1))
-  else
-    echo "FAIL $name: rc=$rc (want $code), stdout $(wc -c <"$tmp/out") bytes, stderr: $(cat "$tmp/err")"
-    fail=$((fail + 1))
-  fi
-}
+source "$(dirname "$0")/cli_checks.sh"  # tmp, pass/fail, check_json, check_error
 
 keys='has("a_w_seat_ms2") and has("a_w_head_ms2") and has("vdv_head_ms175") and has("mtvv_head_ms2") and
   has("crest_factor") and has("seat_percent") and has("comfort_label") and has("stht_peak") and

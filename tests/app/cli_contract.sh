@@ -3,41 +3,7 @@
 # errors go to stderr with a non-zero exit code and nothing on stdout.
 set -uo pipefail
 seatpan="$1"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-
-check_json() {  # name, jq filter that must be true, command...
-  local name="$1" filter="$2"
-  shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [[ $rc != 0 ]]; then
-    echo "FAIL $name: exit code $rc ($(tail -2 "$tmp/err"))"
-    fail=$((fail + 1))
-    return
-  fi
-  if jq -e "$filter" "$tmp/out" >/dev/null 2>&1 && [[ $(jq -s length "$tmp/out") == 1 ]]; then
-    pass=$((pass + 1))
-  else
-    echo "FAIL $name: '$filter' is not true of: $(head -c 400 "$tmp/out")"
-    fail=$((fail + 1))
-  fi
-}
-
-check_error() {  # name, expected exit code, stderr substring, command...
-  local name="$1" code="$2" text="$3"
-  shift 3
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [[ $rc == "$code" && ! -s "$tmp/out" ]] && grep -q -- "$text" "$tmp/err"; then
-    pass=$((pass + 1))
-  else
-    echo "FAIL $name: rc=$rc (want $code), stdout $(wc -c <"$tmp/out") bytes, stderr: $(cat "$tmp/err")"
-    fail=$((fail + 1))
-  fi
-}
+source "$(dirname "$0")/cli_checks.sh"  # tmp, pass/fail, check_json, check_error
 
 check_json "optimize lumped7" '.optimal_angle_deg >= 0 and (.evaluations | length) > 0 and .nlopt_result != null and
   (.flat_band_deg["0.5%"] | length) == 2 and (.flat_band_deg["2%"] | length) == 2 and .on_bound == true and

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "job_rejection.hpp"
 #include "seatpan/app/design_job.hpp"
 #include "seatpan/app/job.hpp"
 #include "seatpan/app/job_json.hpp"
@@ -14,14 +15,7 @@
 namespace seatpan::app {
 namespace {
 
-std::string rejection(const JobSpec& s) {
-  try {
-    validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using seatpan::app::testing::rejection;
 
 TEST(DesignJob, FieldsAreCheckedByName) {
   auto with = [](auto f) {

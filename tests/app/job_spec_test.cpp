@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "job_rejection.hpp"
 #include "seatpan/app/job.hpp"
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/schema.hpp"
@@ -13,14 +14,7 @@ namespace app = seatpan::app;
 
 namespace {
 
-std::string rejection(const JobSpec& s) {
-  try {
-    seatpan::app::validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
-}
+using seatpan::app::testing::rejection;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "job_rejection.hpp"
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/schema.hpp"
 
@@ -16,14 +17,7 @@ using app::JobSpec;
 
 namespace {
 
-std::string rejection(const JobSpec& s) {
-  try {
-    app::validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
-}
+using app::testing::rejection;
 
 // A job in which `row` may take any value of its own limits without breaking a rule between fields.
 template <class T>

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "job_rejection.hpp"
 #include "seatpan/app/cli_options.hpp"
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/model_evaluator.hpp"
@@ -28,14 +29,7 @@ using app::JobSpec;
 
 namespace {
 
-std::string rejection(const JobSpec& s) {
-  try {
-    app::validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
-}
+using app::testing::rejection;
 
 // The job a command line gives, with the groups a command offers.
 JobSpec parse_flags(const std::string& line,

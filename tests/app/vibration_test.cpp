@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "job_rejection.hpp"
 #include "seatpan/app/job_json.hpp"
 #include "seatpan/app/schema.hpp"
 #include "seatpan/app/vibration.hpp"
@@ -17,14 +18,7 @@ using app::JobSpec;
 
 namespace {
 
-std::string rejection(const JobSpec& s) {
-  try {
-    app::validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
-}
+using app::testing::rejection;
 
 JobSpec with(const std::string& form) {
   JobSpec s;
