@@ -1,4 +1,5 @@
 #include "seatpan/dds/client.hpp"
+#include "seatpan/dds/take_all.hpp"
 
 #include <unistd.h>
 
@@ -55,20 +56,6 @@ bool own_client(const void* sample, void* arg) {
   const auto& s = *static_cast<const Sample*>(sample);
   return *static_cast<const std::string*>(arg) ==
          std::string_view(s.client_id, strnlen(s.client_id, sizeof s.client_id));
-}
-
-template <int N, typename F>
-void take_all(dds_entity_t reader, F&& on_sample) {
-  std::array<void*, N> samples{};
-  std::array<dds_sample_info_t, N> infos{};
-  for (;;) {
-    samples.fill(nullptr);
-    const dds_return_t n = dds_take(reader, samples.data(), infos.data(), N, N);
-    if (n <= 0) return;
-    for (dds_return_t i = 0; i < n; ++i) on_sample(samples[i], infos[i]);
-    dds_return_loan(reader, samples.data(), n);
-    if (n < N) return;
-  }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "seatpan/dds/service.hpp"
+#include "seatpan/dds/take_all.hpp"
 
 #include <unistd.h>
 
@@ -41,20 +42,6 @@ std::string bounded(const char (&s)[N]) {
 }
 
 Entity make_endpoint(dds_entity_t handle, const char* what) { return Entity(handle, what); }
-
-template <int N, typename F>
-void take_all(dds_entity_t reader, F&& on_sample) {
-  std::array<void*, N> samples{};
-  std::array<dds_sample_info_t, N> infos{};
-  for (;;) {
-    samples.fill(nullptr);
-    const dds_return_t n = dds_take(reader, samples.data(), infos.data(), N, N);
-    if (n <= 0) return;
-    for (dds_return_t i = 0; i < n; ++i) on_sample(samples[i], infos[i]);
-    dds_return_loan(reader, samples.data(), n);
-    if (n < N) return;
-  }
-}
 
 // Results held for a publisher not yet known as a pool member: bounded, and dropped after a while (a
 // peer's status arrives within a second of its results; what stays unknown is not from a member).
